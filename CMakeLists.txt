@@ -1,0 +1,78 @@
+# scanplan: header-only C++20 library for planning terrestrial laser-scanning
+# surveys, with its own LP / branch-and-cut engine. One INTERFACE target per layer.
+cmake_minimum_required(VERSION 3.20)
+project(scanplan VERSION 0.1.0 LANGUAGES CXX)
+
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(SCANPLAN_TOP_LEVEL ON)
+else()
+  set(SCANPLAN_TOP_LEVEL OFF)
+endif()
+option(SCANPLAN_BUILD_TESTS "Build the unit tests" ${SCANPLAN_TOP_LEVEL})
+option(SCANPLAN_BUILD_CLI "Build the scanplan command-line program" ${SCANPLAN_TOP_LEVEL})
+option(SCANPLAN_BUILD_EXAMPLES "Build the examples" ${SCANPLAN_TOP_LEVEL})
+option(SCANPLAN_BUILD_BENCH "Build the benchmarks" OFF)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(ZLIB REQUIRED)
+
+# scanplan_add_layer(<name> DEPENDS <targets...>): an INTERFACE target
+# scanplan::<name> over include/, exported under that name.
+function(scanplan_add_layer name)
+  cmake_parse_arguments(ARG "" "" "DEPENDS" ${ARGN})
+  add_library(scanplan_${name} INTERFACE)
+  add_library(scanplan::${name} ALIAS scanplan_${name})
+  set_target_properties(scanplan_${name} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(scanplan_${name} INTERFACE
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(scanplan_${name} INTERFACE cxx_std_20)
+  if(ARG_DEPENDS)
+    target_link_libraries(scanplan_${name} INTERFACE ${ARG_DEPENDS})
+  endif()
+  set_property(GLOBAL APPEND PROPERTY SCANPLAN_LAYERS scanplan_${name})
+endfunction()
+
+scanplan_add_layer(core)
+scanplan_add_layer(lp DEPENDS scanplan_core Eigen3::Eigen)
+scanplan_add_layer(mip DEPENDS scanplan_lp)
+scanplan_add_layer(model DEPENDS scanplan_mip)
+scanplan_add_layer(io DEPENDS scanplan_model ZLIB::ZLIB)
+scanplan_add_layer(scanplan DEPENDS scanplan_io)
+
+# --- install and find_package(scanplan) -------------------------------------
+include(CMakePackageConfigHelpers)
+get_property(_layers GLOBAL PROPERTY SCANPLAN_LAYERS)
+install(TARGETS ${_layers} EXPORT scanplanTargets)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT scanplanTargets NAMESPACE scanplan:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scanplan)
+configure_package_config_file(cmake/scanplanConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/scanplanConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scanplan)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/scanplanConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/scanplanConfig.cmake ${PROJECT_BINARY_DIR}/scanplanConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/scanplan)
+
+# Warnings for the project's own programs (not propagated to users).
+add_library(scanplan_warnings INTERFACE)
+target_compile_options(scanplan_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+if(SCANPLAN_BUILD_CLI)
+  add_subdirectory(cli)
+endif()
+if(SCANPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SCANPLAN_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(SCANPLAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
