@@ -185,10 +185,16 @@ struct lp_problem {
     }
 
     std::string col_label(std::size_t j) const {
-        return j < col_names.size() && !col_names[j].empty() ? col_names[j] : "C" + std::to_string(j);
+        if (j < col_names.size() && !col_names[j].empty()) return col_names[j];
+        std::string label = "C";
+        label += std::to_string(j);
+        return label;
     }
     std::string row_label(std::size_t i) const {
-        return i < row_names.size() && !row_names[i].empty() ? row_names[i] : "R" + std::to_string(i);
+        if (i < row_names.size() && !row_names[i].empty()) return row_names[i];
+        std::string label = "R";
+        label += std::to_string(i);
+        return label;
     }
 };
 

@@ -187,7 +187,7 @@ public:
             throw invalid_argument("simplex.bounds", "invalid bounds on column " + std::to_string(j));
         lo_[j] = lower / colscale_[j];
         up_[j] = upper / colscale_[j];
-        if (stat_[j] != basis_status::basic) place_nonbasic(j);
+        if (stat_[j] != basis_status::basic) place_nonbasic(j, stat_[j]);
     }
 
     void set_row_bounds(int i, double lower, double upper) {
@@ -196,7 +196,7 @@ public:
             throw invalid_argument("simplex.bounds", "invalid bounds on row " + std::to_string(i));
         lo_[n_ + i] = lower * rowscale_[i];
         up_[n_ + i] = upper * rowscale_[i];
-        if (stat_[n_ + i] != basis_status::basic) place_nonbasic(n_ + i);
+        if (stat_[n_ + i] != basis_status::basic) place_nonbasic(n_ + i, stat_[n_ + i]);
     }
 
     void set_cost(int j, double c) {
@@ -244,6 +244,46 @@ public:
         std::fill(dse_.begin(), dse_.end(), 1.0);
     }
 
+    // ---- tableau access (for cutting planes) ------------------------------------
+
+    /// Variable basic at basis position `position`: j < num_cols() is column j,
+    /// num_cols() + i is the logical of row i (its value is the row activity).
+    int basic_variable(int position) const { return head_[position]; }
+    bool is_basic(int var) const { return stat_[var] == basis_status::basic; }
+    basis_status variable_status(int var) const { return stat_[var]; }
+
+    /// Row `position` of the simplex tableau in unscaled variables:
+    /// v_k + sum_j coef[j] v_j = 0 over nonbasic j, where v is the vector of
+    /// the num_cols() columns followed by the num_rows() row activities and k
+    /// the basic variable; coef has num_cols() + num_rows() entries (0 for basics).
+    void tableau_row(int position, std::vector<double>& coef) const {
+        vec rho = vec::Zero(m_);
+        rho[position] = 1.0;
+        factor_.btran(rho);
+        coef.assign(static_cast<std::size_t>(n_ + m_), 0.0);
+        const double sk = var_scale(head_[position]);
+        for (int j = 0; j < n_ + m_; ++j) {
+            if (stat_[j] == basis_status::basic) continue;
+            const double a = dot_column(j, rho);
+            if (a != 0.0) coef[j] = a * sk / var_scale(j);
+        }
+    }
+
+    /// g_j += sum_i w_i a_ij over all rows (unscaled A); g has num_cols() entries.
+    void add_row_combination(std::span<const double> w, std::vector<double>& g) const {
+        for (int j = 0; j < n_; ++j) {
+            double s = 0.0;
+            for (auto [i, a] : col_[j])
+                if (w[i] != 0.0) s += w[i] * a / rowscale_[i];
+            if (s != 0.0) g[j] += s / colscale_[j];
+        }
+    }
+
+    /// Value of variable `var` (column or row activity), unscaled.
+    double variable_value(int var) const { return x_[var] * var_scale(var); }
+    double variable_lower(int var) const { return lo_[var] * var_scale(var); }
+    double variable_upper(int var) const { return up_[var] * var_scale(var); }
+
     // ---- solve ------------------------------------------------------------------
 
     termination solve() {
@@ -251,7 +291,12 @@ public:
         stats_ = {};
         work_cost_ = cost_;
         perturbed_ = false;
-        status_ = run(clock);
+        try {
+            status_ = run(clock);
+        } catch (const singular_basis&) {
+            status_ = termination::numerical_error;
+            need_refactor_ = true;
+        }
         if (perturbed_) work_cost_ = cost_;
         stats_.seconds = clock.elapsed_s();
         return status_;
@@ -298,6 +343,7 @@ public:
 
 private:
     using vec = Eigen::VectorXd;
+    struct singular_basis {}; ///< thrown inside solve() when a basis cannot be repaired
 
     // ---- column access (structural j < n_, logical n_ + i is -e_i) -----------
     double dot_column(int j, const vec& v) const {
@@ -318,6 +364,9 @@ private:
         add_column_to(j, 1.0, v);
         return v;
     }
+
+    /// Unscaled value = var_scale * internal value.
+    double var_scale(int j) const { return j < n_ ? colscale_[j] : 1.0 / rowscale_[j - n_]; }
 
     void check_col(int j) const {
         if (j < 0 || j >= n_) throw invalid_argument("simplex.index", "column " + std::to_string(j) + " out of range");
@@ -405,8 +454,7 @@ private:
             }
             std::fill(dse_.begin(), dse_.end(), 1.0);
             b = build();
-            if (!factor_.factorize(b, factor_accuracy))
-                throw invalid_argument("simplex.singular", "basis still singular after repair");
+            if (!factor_.factorize(b, factor_accuracy)) throw singular_basis{};
         }
         need_refactor_ = false;
     }
@@ -476,6 +524,8 @@ private:
 
     // ---- driver -------------------------------------------------------------------
     termination run(const deadline& clock) {
+        for (int j = 0; j < n_ + m_; ++j) // crossed bounds: infeasible before any pivot
+            if (lo_[j] > up_[j] + opt_.tol.primal_feasibility) return termination::infeasible;
         if (need_refactor_ || !factor_.valid() || factor_.size() != m_) refactor();
         compute_primal();
         for (int round = 0; round < max_rounds; ++round) {
@@ -771,13 +821,15 @@ private:
                     ++e;
                 }
                 if (e == k) e = k + 1; // cannot happen with consistent tolerances; keep progress
-                if (slope - drop > 0.0 && std::isfinite(drop) && e < cands.size()) {
+                // Pass the group only if the leaving row stays clearly infeasible after its flips.
+                const bool passable = std::isfinite(drop) && slope - drop > opt_.tol.primal_feasibility;
+                if (passable && e < cands.size()) {
                     slope -= drop;
                     k = e;
                     flips_end = e;
                     continue;
                 }
-                if (slope - drop > 0.0 && std::isfinite(drop)) break; // every breakpoint passed: dual unbounded
+                if (passable) break; // every breakpoint passed and the row is still infeasible
                 double best_t = 0.0;
                 for (std::size_t g = k; g < e; ++g)
                     if (cands[g].abs_t > best_t) {

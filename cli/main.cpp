@@ -1,0 +1,58 @@
+// The scanplan program: subcommands over the library (solve MPS models now;
+// tsp, inspect and plan as their layers land). Errors go to stderr with exit code 2.
+#include "exit_codes.hpp"
+#include "solve_command.hpp"
+
+#include <scanplan/core/error.hpp>
+
+#include <atomic>
+#include <csignal>
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <string>
+
+namespace {
+
+std::atomic<bool> stop_requested{false};
+
+extern "C" void on_interrupt(int) {
+    // First Ctrl-C: stop cleanly with the best result so far; a second one kills.
+    if (stop_requested.exchange(true)) {
+        std::signal(SIGINT, SIG_DFL);
+        std::raise(SIGINT);
+    }
+}
+
+constexpr const char* usage =
+    "usage: scanplan <command> [options]\n"
+    "commands:\n"
+    "  solve FILE.mps[.gz]   solve a linear program (see scanplan solve --help)\n"
+    "  version               print the version\n";
+
+} // namespace
+
+int main(int argc, char** argv) {
+    std::signal(SIGINT, on_interrupt);
+    std::signal(SIGTERM, on_interrupt);
+    if (argc < 2 || std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "help") == 0) {
+        std::cout << usage;
+        return argc < 2 ? scanplan::cli::exit_bad_input : scanplan::cli::exit_ok;
+    }
+    const std::string command = argv[1];
+    try {
+        if (command == "solve") return scanplan::cli::solve_command(argc, argv, stop_requested);
+        if (command == "version") {
+            std::cout << "scanplan 0.1.0\n";
+            return scanplan::cli::exit_ok;
+        }
+        std::cerr << "scanplan: error: unknown command '" << command << "'\n" << usage;
+        return scanplan::cli::exit_bad_input;
+    } catch (const scanplan::error& e) {
+        std::cerr << "scanplan: error: " << e.what() << "\n";
+        return scanplan::cli::exit_bad_input;
+    } catch (const std::exception& e) {
+        std::cerr << "scanplan: internal error: " << e.what() << "\n";
+        return scanplan::cli::exit_internal;
+    }
+}

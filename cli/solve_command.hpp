@@ -1,0 +1,111 @@
+// `scanplan solve FILE.mps[.gz]`: reads an MPS model and solves it with the
+// library's engine, printing a summary or one JSON object.
+#pragma once
+
+#include "args.hpp"
+#include "exit_codes.hpp"
+
+#include <scanplan/io/mps.hpp>
+#include <scanplan/lp/simplex.hpp>
+#include <scanplan/mip/branch_and_cut.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+
+namespace scanplan::cli {
+
+inline constexpr const char* solve_usage =
+    "usage: scanplan solve FILE.mps[.gz] [--time-limit S] [--json] [--relax] [--quiet]\n"
+    "  Solves an LP or MIP given in MPS format (fixed or free, optionally gzipped).\n"
+    "  MIPs are solved by branch-and-cut, with a progress log (to stderr with --json).\n"
+    "  --time-limit S  stop after S seconds (status time_limit)\n"
+    "  --json          print one JSON object instead of the summary\n"
+    "  --relax         solve the LP relaxation of a model with integer columns\n"
+    "  --quiet         no progress log\n";
+
+/// Branch-and-cut on a MIP read from MPS; prints the summary or JSON.
+inline int solve_mip(const lp::lp_problem& problem, const std::string& path, const args& a,
+                     const std::atomic<bool>& stop) {
+    mip::mip_options opt;
+    opt.lim.time_limit_s = a.number("--time-limit", opt.lim.time_limit_s, true);
+    opt.lim.stop = &stop;
+    const bool json = a.has("--json");
+    if (!a.has("--quiet"))
+        opt.log.sink = [json](std::string_view line) { (json ? std::cerr : std::cout) << line << std::endl; };
+    mip::branch_and_cut<> solver(problem, opt);
+    const termination t = solver.solve();
+    const auto& st = solver.statistics();
+    const bool has = solver.has_solution();
+    if (json) {
+        nlohmann::json j;
+        j["status"] = std::string(to_string(t));
+        j["objective"] = has ? nlohmann::json(solver.objective()) : nlohmann::json(nullptr);
+        j["bound"] = std::isfinite(solver.bound()) ? nlohmann::json(solver.bound()) : nlohmann::json(nullptr);
+        j["gap"] = std::isfinite(solver.gap()) ? nlohmann::json(solver.gap()) : nlohmann::json(nullptr);
+        j["nodes"] = st.nodes;
+        j["iterations"] = st.lp_iterations;
+        j["cuts"] = st.cuts;
+        j["time_s"] = st.seconds;
+        j["rows"] = problem.num_rows();
+        j["columns"] = problem.num_cols();
+        std::cout << j.dump() << "\n";
+    } else {
+        std::printf("model       %s (%d rows, %d columns, %zu nonzeros)\n", path.c_str(), problem.num_rows(),
+                    problem.num_cols(), problem.matrix.nonzeros());
+        std::printf("status      %s\n", std::string(to_string(t)).c_str());
+        if (has) std::printf("objective   %.12g\n", solver.objective());
+        std::printf("bound       %.12g\n", solver.bound());
+        if (has) std::printf("gap         %.6f%%\n", 100.0 * solver.gap());
+        std::printf("nodes       %lld, LP iterations %lld, cuts %lld (Gomory %lld)\n", static_cast<long long>(st.nodes),
+                    static_cast<long long>(st.lp_iterations), static_cast<long long>(st.cuts),
+                    static_cast<long long>(st.gomory));
+        std::printf("time        %.3f s\n", st.seconds);
+    }
+    if (is_limit(t) && has) return exit_stopped;
+    return exit_code_for(t);
+}
+
+inline int solve_command(int argc, char** argv, const std::atomic<bool>& stop) {
+    args a(argc, argv, 2, {"--time-limit"}, {"--json", "--relax", "--quiet", "--help"});
+    if (a.has("--help")) {
+        std::cout << solve_usage;
+        return exit_ok;
+    }
+    if (a.positional().size() != 1) throw args::usage(std::string("solve needs exactly one file\n") + solve_usage);
+    const std::string& path = a.positional()[0];
+    lp::lp_problem problem = io::read_mps(path);
+    if (problem.is_mip() && !a.has("--relax")) return solve_mip(problem, path, a, stop);
+    lp::simplex_options opt;
+    opt.lim.time_limit_s = a.number("--time-limit", opt.lim.time_limit_s, true);
+    opt.lim.stop = &stop;
+    lp::simplex_solver solver(problem, opt);
+    const termination t = solver.solve();
+    const auto& st = solver.statistics();
+    const bool has_point = t == termination::optimal || is_limit(t);
+    if (a.has("--json")) {
+        nlohmann::json j;
+        j["status"] = std::string(to_string(t));
+        j["objective"] = has_point ? nlohmann::json(solver.objective()) : nlohmann::json(nullptr);
+        j["iterations"] = st.iterations;
+        j["time_s"] = st.seconds;
+        j["rows"] = problem.num_rows();
+        j["columns"] = problem.num_cols();
+        std::cout << j.dump() << "\n";
+    } else {
+        std::printf("model       %s (%d rows, %d columns, %zu nonzeros)\n", path.c_str(), problem.num_rows(),
+                    problem.num_cols(), problem.matrix.nonzeros());
+        std::printf("status      %s\n", std::string(to_string(t)).c_str());
+        if (has_point) std::printf("objective   %.12g\n", solver.objective());
+        std::printf("iterations  %lld (primal %lld, dual %lld, bound flips %lld)\n",
+                    static_cast<long long>(st.iterations), static_cast<long long>(st.primal_iterations),
+                    static_cast<long long>(st.dual_iterations), static_cast<long long>(st.bound_flips));
+        std::printf("time        %.3f s\n", st.seconds);
+    }
+    return exit_code_for(t);
+}
+
+} // namespace scanplan::cli

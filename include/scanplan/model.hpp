@@ -1,0 +1,13 @@
+// Umbrella header of the modelling layer: variables, linear expressions,
+// constraints, objectives, the model and its lowering, solve() and solutions.
+#pragma once
+
+#include "core.hpp"
+#include "lp/lp_problem.hpp"
+#include "model/constraint.hpp"
+#include "model/linear_expr.hpp"
+#include "model/model.hpp"
+#include "model/objective.hpp"
+#include "model/solution.hpp"
+#include "model/solve.hpp"
+#include "model/var.hpp"

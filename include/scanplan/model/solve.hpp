@@ -1,0 +1,95 @@
+// solve(model): lowers a model and runs the simplex (LP) or branch-and-cut
+// (MIP or separators), with hierarchical objectives solved level by level.
+#pragma once
+
+#include "../core/status.hpp"
+#include "../lp/simplex.hpp"
+#include "../mip/branch_and_cut.hpp"
+#include "model.hpp"
+#include "objective.hpp"
+#include "solution.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace scanplan {
+
+namespace detail {
+
+/// Solves one lowered level; returns status, objective, primal, duals.
+template <class... Separators>
+solution solve_level(const model& m, const lp::lp_problem& p, const mip::mip_options& opt,
+                     const std::vector<double>& start, Separators&... seps) {
+    if (!p.is_mip() && sizeof...(Separators) == 0) {
+        lp::simplex_options lo = opt.lp;
+        lo.lim = opt.lim;
+        lo.tol = opt.tol;
+        lp::simplex_solver s(p, lo);
+        const termination t = s.solve();
+        if (t == termination::optimal || is_limit(t))
+            return solution(m.id(), t, s.objective(), s.primal(), t == termination::optimal ? s.row_duals() : std::vector<double>{});
+        return solution(m.id(), t, std::nan(""), {});
+    }
+    mip::branch_and_cut<> bc(p, opt);
+    (bc.add_separator(seps), ...);
+    if (!start.empty()) bc.add_start(start);
+    const termination t = bc.solve();
+    if (bc.has_solution()) return solution(m.id(), t, bc.objective(), bc.solution());
+    return solution(m.id(), t, std::nan(""), {});
+}
+
+/// Value of an objective (constant included) at a point of the model's variables.
+inline double last_values_objective(const objective& o, const std::vector<double>& x) {
+    return o.expr.evaluate(x);
+}
+
+} // namespace detail
+
+/// Solves m. With several objectives, the most important level is solved
+/// first; each later level is solved subject to every earlier objective
+/// staying within min(abs_tol, rel_tol |z*|) of its optimum z* (only the
+/// tolerances set > 0 count; none set: exactly z*), starting from the previous level's
+/// solution. Separators (lazy constraint families over the model's variables
+/// by index) apply to every level. The returned objective is the last level's.
+template <class... Separators>
+    requires(mip::separator<Separators> && ...)
+solution solve(const model& m, const mip::mip_options& opt = {}, Separators&... seps) {
+    const std::vector<objective> levels = m.objectives_by_priority();
+    if (levels.size() <= 1) {
+        const lp::lp_problem p = m.lower();
+        return detail::solve_level(m, p, opt, {}, seps...);
+    }
+    std::vector<objective> fixed; // earlier levels, to bound
+    std::vector<double> start;
+    solution last;
+    for (const objective& level : levels) {
+        lp::lp_problem p = m.lower(level);
+        for (const objective& prev : fixed) { // earlier objective within its tolerance of z*
+            std::vector<int> cols;
+            std::vector<double> vals;
+            for (const auto& term : prev.expr.terms()) {
+                cols.push_back(term.v.index());
+                vals.push_back(term.coef);
+            }
+            const double z = detail::last_values_objective(prev, start);
+            // The tighter of the tolerances that are set (> 0); exact when none is.
+            double tol = lp::inf;
+            if (prev.abs_tol > 0) tol = std::min(tol, prev.abs_tol);
+            if (prev.rel_tol > 0) tol = std::min(tol, prev.rel_tol * std::abs(z));
+            if (!std::isfinite(tol)) tol = 0.0;
+            const double c = prev.expr.constant();
+            if (prev.sense == objective_sense::minimize)
+                p.add_row(-lp::inf, z + tol - c, cols, vals);
+            else
+                p.add_row(z - tol - c, lp::inf, cols, vals);
+        }
+        last = detail::solve_level(m, p, opt, start, seps...);
+        if (last.status() != termination::optimal) return last;
+        start.assign(last.values().begin(), last.values().end());
+        fixed.push_back(level);
+    }
+    return last;
+}
+
+} // namespace scanplan

@@ -1,0 +1,271 @@
+// Tests of lp/simplex.hpp: Netlib optima from the published table, KKT
+// conditions checked independently, statuses, warm starts and basis restores.
+#include <doctest/doctest.h>
+
+#include <scanplan/io/mps.hpp>
+#include <scanplan/lp/simplex.hpp>
+
+#include "../support/known_answers.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace scanplan;
+using lp::inf;
+
+namespace {
+
+double rel_error(double got, double want) { return std::abs(got - want) / std::max(1.0, std::abs(want)); }
+
+/// Independent optimality certificate in the original (unscaled) space:
+/// primal feasibility, reduced costs d = c - A'y, and sign conditions of
+/// y and d against the active bounds (for a minimization).
+void check_kkt(const lp::lp_problem& p, const lp::simplex_solver& s, double tol) {
+    const auto x = s.primal();
+    const auto y = s.row_duals();
+    const auto d = s.reduced_costs();
+    const auto r = s.row_activity();
+    const double sense = p.sense == lp::objective_sense::maximize ? -1.0 : 1.0;
+    std::vector<double> ax(p.num_rows(), 0.0);
+    for (int j = 0; j < p.num_cols(); ++j) {
+        double dj = p.cost[j];
+        for (int k = p.matrix.start[j]; k < p.matrix.start[j + 1]; ++k) {
+            ax[p.matrix.index[k]] += p.matrix.value[k] * x[j];
+            dj -= p.matrix.value[k] * y[p.matrix.index[k]];
+        }
+        const double scale = 1.0 + std::abs(p.cost[j]);
+        CHECK(std::abs(dj - d[j]) <= tol * scale * 10);
+        const double bscale = 1.0 + std::abs(x[j]);
+        CHECK(x[j] >= p.col_lower[j] - tol * bscale);
+        CHECK(x[j] <= p.col_upper[j] + tol * bscale);
+        // A reduced cost pushing away from a bound needs x at that bound.
+        if (sense * dj > tol * scale) CHECK(std::abs(x[j] - p.col_lower[j]) <= tol * bscale);
+        if (sense * dj < -tol * scale) CHECK(std::abs(x[j] - p.col_upper[j]) <= tol * bscale);
+    }
+    for (int i = 0; i < p.num_rows(); ++i) {
+        const double scale = 1.0 + std::abs(ax[i]);
+        CHECK(std::abs(ax[i] - r[i]) <= tol * scale);
+        CHECK(ax[i] >= p.row_lower[i] - tol * scale);
+        CHECK(ax[i] <= p.row_upper[i] + tol * scale);
+        const double yi = sense * y[i];
+        if (yi > tol) CHECK(std::abs(ax[i] - p.row_lower[i]) <= tol * scale);
+        if (yi < -tol) CHECK(std::abs(ax[i] - p.row_upper[i]) <= tol * scale);
+    }
+}
+
+lp::lp_problem two_var(double rhs_lo) {
+    // min x + y  s.t.  x + y >= rhs_lo,  x + y <= 1,  x, y >= 0
+    lp::lp_problem p;
+    p.row_lower = {rhs_lo};
+    p.row_upper = {1.0};
+    p.row_names = {"r"};
+    const int r0[] = {0};
+    const double one[] = {1.0};
+    p.add_column(1.0, 0.0, inf, r0, one, "x");
+    p.add_column(1.0, 0.0, inf, r0, one, "y");
+    return p;
+}
+
+} // namespace
+
+TEST_CASE("every Netlib LP solves to its published optimum, with a KKT certificate") {
+    const auto optima = test::known_optima("netlib/");
+    REQUIRE(optima.size() >= 11);
+    for (const auto& [file, optimum] : optima) {
+        CAPTURE(file);
+        const lp::lp_problem p = io::read_mps(test::data_path(file));
+        for (auto alg : {lp::simplex_algorithm::automatic, lp::simplex_algorithm::primal}) {
+            lp::simplex_options opt;
+            opt.algorithm = alg;
+            lp::simplex_solver s(p, opt);
+            REQUIRE(s.solve() == termination::optimal);
+            CHECK(rel_error(s.objective(), optimum) <= 1e-6);
+            check_kkt(p, s, 1e-6);
+        }
+    }
+}
+
+TEST_CASE("infeasible and unbounded LPs are statuses, not errors") {
+    {
+        lp::simplex_solver s(two_var(2.0));
+        CHECK(s.solve() == termination::infeasible);
+    }
+    {
+        lp::simplex_options opt;
+        opt.algorithm = lp::simplex_algorithm::primal;
+        lp::simplex_solver s(two_var(2.0), opt);
+        CHECK(s.solve() == termination::infeasible);
+    }
+    {
+        // min -x  s.t.  x - y >= 1, x, y >= 0: unbounded along x = y + t.
+        lp::lp_problem p;
+        p.row_lower = {1.0};
+        p.row_upper = {inf};
+        const int r0[] = {0};
+        const double one[] = {1.0}, minus[] = {-1.0};
+        p.add_column(-1.0, 0.0, inf, r0, one);
+        p.add_column(0.0, 0.0, inf, r0, minus);
+        lp::simplex_solver s(p);
+        CHECK(s.solve() == termination::unbounded);
+    }
+    {
+        // A free variable with a cost and no rows.
+        lp::lp_problem p;
+        p.add_column(1.0, -inf, inf);
+        lp::simplex_solver s(p);
+        CHECK(s.solve() == termination::unbounded);
+    }
+    {
+        // Infeasible bounds through an equality: x + y = 3 with x, y in [0, 1].
+        lp::lp_problem p;
+        p.row_lower = {3.0};
+        p.row_upper = {3.0};
+        const int r0[] = {0};
+        const double one[] = {1.0};
+        p.add_column(0.0, 0.0, 1.0, r0, one);
+        p.add_column(0.0, 0.0, 1.0, r0, one);
+        lp::simplex_solver s(p);
+        CHECK(s.solve() == termination::infeasible);
+    }
+}
+
+TEST_CASE("Beale's cycling example reaches the optimum -5/4") {
+    // min -3/4 x4 + 20 x5 - 1/2 x6 + 6 x7
+    //  1/4 x4 - 8 x5 - x6 + 9 x7 <= 0;  1/2 x4 - 12 x5 - 1/2 x6 + 3 x7 <= 0;  x6 <= 1
+    lp::lp_problem p;
+    p.row_lower = {-inf, -inf, -inf};
+    p.row_upper = {0.0, 0.0, 1.0};
+    const int rows01[] = {0, 1}, rows012[] = {0, 1, 2};
+    const double c4[] = {0.25, 0.5}, c5[] = {-8, -12}, c6[] = {-1, -0.5, 1}, c7[] = {9, 3};
+    p.add_column(-0.75, 0, inf, rows01, c4);
+    p.add_column(20, 0, inf, rows01, c5);
+    p.add_column(-0.5, 0, inf, rows012, c6);
+    p.add_column(6, 0, inf, rows01, c7);
+    for (bool scale : {false, true}) {
+        lp::simplex_options opt;
+        opt.scale = scale;
+        opt.algorithm = lp::simplex_algorithm::primal;
+        lp::simplex_solver s(p, opt);
+        REQUIRE(s.solve() == termination::optimal);
+        CHECK(s.objective() == doctest::Approx(-1.25).epsilon(1e-9));
+    }
+}
+
+TEST_CASE("a maximization reports duals in its own sense") {
+    // max 3x + 2y  s.t.  x + y <= 4,  x + 3y <= 6,  0 <= x <= 3: optimum 11 at (3, 1).
+    lp::lp_problem p;
+    p.sense = lp::objective_sense::maximize;
+    p.row_lower = {-inf, -inf};
+    p.row_upper = {4, 6};
+    const int r01[] = {0, 1};
+    const double a[] = {1, 1}, b[] = {1, 3};
+    p.add_column(3, 0, 3, r01, a);
+    p.add_column(2, 0, inf, r01, b);
+    lp::simplex_solver s(p);
+    REQUIRE(s.solve() == termination::optimal);
+    CHECK(s.objective() == doctest::Approx(11));
+    CHECK(s.primal(0) == doctest::Approx(3));
+    CHECK(s.primal(1) == doctest::Approx(1));
+    check_kkt(p, s, 1e-9);
+}
+
+TEST_CASE("warm start: a violated row or a tightened bound resolves in far fewer iterations") {
+    std::int64_t cold_total = 0, warm_row_total = 0, warm_bound_total = 0;
+    for (const auto& [file, optimum] : test::known_optima("netlib/")) {
+        CAPTURE(file);
+        const lp::lp_problem p = io::read_mps(test::data_path(file));
+        lp::simplex_solver s(p);
+        REQUIRE(s.solve() == termination::optimal);
+        const auto x = s.primal();
+        // A row cutting off the optimum: sum of the nonzero columns <= 0.9 * their sum.
+        std::vector<int> cols;
+        std::vector<double> vals;
+        double total = 0;
+        for (int j = 0; j < p.num_cols(); ++j)
+            if (std::abs(x[j]) > 1e-6) {
+                cols.push_back(j);
+                vals.push_back(x[j] > 0 ? 1.0 : -1.0);
+                total += std::abs(x[j]);
+            }
+        REQUIRE(!cols.empty());
+        lp::lp_problem cut = p;
+        cut.add_row(-inf, 0.9 * total, cols, vals);
+        lp::simplex_solver cold(cut);
+        const termination tc = cold.solve();
+        s.add_row(-inf, 0.9 * total, cols, vals);
+        const termination tw = s.solve();
+        CHECK(tw == tc);
+        if (tc == termination::optimal) {
+            CHECK(rel_error(s.objective(), cold.objective()) <= 1e-6);
+            check_kkt(cut, s, 1e-6);
+        }
+        cold_total += cold.iterations();
+        warm_row_total += s.iterations();
+
+        // Tighten the upper bound of the largest column to half its value.
+        lp::simplex_solver b(p);
+        REQUIRE(b.solve() == termination::optimal);
+        const int j = static_cast<int>(std::max_element(x.begin(), x.end()) - x.begin());
+        if (x[j] <= 0) continue;
+        const double new_upper = p.col_lower[j] + 0.5 * (x[j] - p.col_lower[j]);
+        b.set_col_bounds(j, p.col_lower[j], new_upper);
+        lp::lp_problem tight = p;
+        tight.col_upper[j] = new_upper;
+        lp::simplex_solver cold_b(tight);
+        const termination tb = cold_b.solve();
+        CHECK(b.solve() == tb);
+        if (tb == termination::optimal) CHECK(rel_error(b.objective(), cold_b.objective()) <= 1e-6);
+        warm_bound_total += b.iterations();
+    }
+    MESSAGE("cold ", cold_total, " vs warm after a row ", warm_row_total, ", after a bound ", warm_bound_total);
+    CHECK(warm_row_total * 4 < cold_total);
+    CHECK(warm_bound_total * 4 < cold_total);
+}
+
+TEST_CASE("a basis snapshot restores the optimum without iterations") {
+    const lp::lp_problem p = io::read_mps(test::data_path("netlib/adlittle.mps.gz"));
+    lp::simplex_solver s(p);
+    REQUIRE(s.solve() == termination::optimal);
+    const lp::basis snap = s.get_basis();
+    CHECK(snap.basic_count() == p.num_rows());
+    lp::simplex_solver fresh(p);
+    fresh.set_basis(snap);
+    REQUIRE(fresh.solve() == termination::optimal);
+    CHECK(fresh.iterations() == 0);
+    CHECK(rel_error(fresh.objective(), s.objective()) <= 1e-9);
+    // A basis of the wrong shape is misuse.
+    lp::basis bad = snap;
+    bad.row_status.pop_back();
+    CHECK_THROWS_AS(fresh.set_basis(bad), scanplan::invalid_argument);
+}
+
+TEST_CASE("columns added after a solve are priced in") {
+    // min x + y s.t. x + y >= 1 (optimum 1); add z with cost 0.5 in the row: optimum 0.5.
+    lp::lp_problem p = two_var(1.0);
+    p.row_upper = {inf};
+    lp::simplex_solver s(p);
+    REQUIRE(s.solve() == termination::optimal);
+    CHECK(s.objective() == doctest::Approx(1.0));
+    const int r0[] = {0};
+    const double one[] = {1.0};
+    const int z = s.add_column(0.5, 0.0, inf, r0, one);
+    REQUIRE(s.solve() == termination::optimal);
+    CHECK(s.objective() == doctest::Approx(0.5));
+    CHECK(s.primal(z) == doctest::Approx(1.0));
+    s.set_cost(z, 2.0);
+    REQUIRE(s.solve() == termination::optimal);
+    CHECK(s.objective() == doctest::Approx(1.0));
+}
+
+TEST_CASE("iteration and stop limits end a solve with a limit status") {
+    const lp::lp_problem p = io::read_mps(test::data_path("netlib/israel.mps.gz"));
+    lp::simplex_options opt;
+    opt.lim.iteration_limit = 5;
+    lp::simplex_solver s(p, opt);
+    CHECK(s.solve() == termination::iteration_limit);
+    std::atomic<bool> stop{true};
+    lp::simplex_options opt2;
+    opt2.lim.stop = &stop;
+    lp::simplex_solver s2(p, opt2);
+    CHECK(s2.solve() == termination::interrupted);
+}
