@@ -1,0 +1,53 @@
+// Options and statistics of the branch-and-cut driver: limits, tolerances,
+// separation rounds, branching and heuristic settings.
+#pragma once
+
+#include "../core/limits.hpp"
+#include "../core/log.hpp"
+#include "../core/tolerances.hpp"
+#include "../lp/simplex.hpp"
+
+#include <cstdint>
+
+namespace scanplan::mip {
+
+struct mip_options {
+    tolerances tol{};
+    limits lim{};                    ///< time, nodes, gap, stop flag
+    logger log{};
+    double log_interval_s = 5.0;     ///< seconds between progress lines (also one per incumbent)
+    std::uint64_t seed = 0;          ///< all randomness derives from it: same seed, same search
+    lp::simplex_options lp{};        ///< options of the node LPs (limits are managed by the driver)
+
+    int root_cut_rounds = 40;        ///< separation rounds at the root
+    int node_cut_rounds = 3;         ///< separation rounds at other nodes (user separators)
+    int tailing_off_rounds = 3;      ///< stop separating after this many rounds without progress
+    double tailing_off_gain = 1e-4;  ///< relative bound gain that counts as progress
+    bool gomory_cuts = true;         ///< Gomory mixed-integer cuts at the root
+    int gomory_per_round = 50;       ///< at most this many Gomory cuts per round
+
+    int reliability = 4;             ///< pseudocost observations that make a variable reliable
+    int strong_candidates = 8;       ///< unreliable candidates evaluated by strong branching
+    int strong_iterations = 60;      ///< dual simplex iterations per strong-branching child
+
+    bool reduced_cost_fixing = true; ///< tighten bounds by reduced costs against the incumbent
+    bool rounding_heuristic = true;  ///< lock-based simple rounding at every node
+    int dive_every = 25;             ///< run the diving heuristic every this many nodes (0: never)
+    int dive_depth = 200;            ///< at most this many fixings per dive
+};
+
+struct mip_statistics {
+    std::int64_t nodes = 0;
+    std::int64_t lp_iterations = 0;
+    std::int64_t cuts = 0;          ///< cut rows added to the LP (separators and Gomory)
+    std::int64_t lazy = 0;          ///< lazy constraint rows added by enforce()
+    std::int64_t gomory = 0;
+    std::int64_t strong_branchings = 0;
+    std::int64_t incumbents = 0;
+    std::int64_t reduced_cost_fixings = 0;
+    double root_bound = 0.0;        ///< LP bound after the root cut loop
+    double root_seconds = 0.0;
+    double seconds = 0.0;
+};
+
+} // namespace scanplan::mip

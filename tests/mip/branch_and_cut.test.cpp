@@ -1,0 +1,198 @@
+// Tests of mip/branch_and_cut.hpp: MIPLIB 3 optima from the published table
+// (proven), lazy constraint families against brute force, statuses and starts.
+#include <doctest/doctest.h>
+
+#include <scanplan/io/mps.hpp>
+#include <scanplan/mip.hpp>
+#include <scanplan/model.hpp>
+
+#include "../support/known_answers.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+
+using namespace scanplan;
+
+namespace {
+
+void check_miplib(const std::string& file) {
+    const auto optima = test::known_optima("miplib3/");
+    REQUIRE(optima.count(file) == 1);
+    const double optimum = optima.at(file);
+    const lp::lp_problem p = io::read_mps(test::data_path(file));
+    mip::branch_and_cut<> bc(p);
+    REQUIRE(bc.solve() == termination::optimal);
+    REQUIRE(bc.has_solution());
+    const double scale = std::max(1.0, std::abs(optimum));
+    CHECK(std::abs(bc.objective() - optimum) <= 1e-6 * scale);
+    CHECK(std::abs(bc.bound() - bc.objective()) <= 1e-6 * scale); // proven
+    // The incumbent satisfies every row, bound and integrality (checked here, not by the solver).
+    const auto& x = bc.solution();
+    std::vector<double> ax(p.num_rows(), 0.0);
+    double z = p.objective_offset;
+    for (int j = 0; j < p.num_cols(); ++j) {
+        CHECK(x[j] >= p.col_lower[j] - 1e-6);
+        CHECK(x[j] <= p.col_upper[j] + 1e-6);
+        if (p.col_kind[j] == lp::var_kind::integer) CHECK(std::abs(x[j] - std::round(x[j])) <= 1e-6);
+        z += p.cost[j] * x[j];
+        for (int k = p.matrix.start[j]; k < p.matrix.start[j + 1]; ++k) ax[p.matrix.index[k]] += p.matrix.value[k] * x[j];
+    }
+    for (int i = 0; i < p.num_rows(); ++i) {
+        const double s = 1.0 + std::abs(ax[i]);
+        CHECK(ax[i] >= p.row_lower[i] - 1e-6 * s);
+        CHECK(ax[i] <= p.row_upper[i] + 1e-6 * s);
+    }
+    CHECK(std::abs(z - optimum) <= 1e-6 * scale);
+}
+
+/// No two neighbours on a cycle both chosen: x_i + x_{i+1} <= 1, held lazily.
+struct cycle_packing {
+    int n;
+    std::string name() const { return "cycle_packing"; }
+    bool check(std::span<const double> x) const {
+        for (int i = 0; i < n; ++i)
+            if (x[i] + x[(i + 1) % n] > 1.5) return false;
+        return true;
+    }
+    void enforce(const mip::separation_point& p, mip::cut_sink& sink) {
+        for (int i = 0; i < n; ++i)
+            if (p.x[i] + p.x[(i + 1) % n] > 1.5) {
+                const int idx[] = {i, (i + 1) % n};
+                const double val[] = {1.0, 1.0};
+                sink.add(idx, val, -lp::inf, 1.0);
+            }
+    }
+    void separate(const mip::separation_point&, mip::cut_sink&) {}
+};
+static_assert(mip::separator<cycle_packing>);
+
+struct not_a_separator {
+    std::string name() const { return "x"; }
+};
+static_assert(!mip::separator<not_a_separator>);
+
+} // namespace
+
+TEST_CASE("MIPLIB 3 p0033") { check_miplib("miplib3/p0033.mps.gz"); }
+TEST_CASE("MIPLIB 3 flugpl") { check_miplib("miplib3/flugpl.mps.gz"); }
+TEST_CASE("MIPLIB 3 enigma") { check_miplib("miplib3/enigma.mps.gz"); }
+TEST_CASE("MIPLIB 3 egout") { check_miplib("miplib3/egout.mps.gz"); }
+TEST_CASE("MIPLIB 3 mod008") { check_miplib("miplib3/mod008.mps.gz"); }
+TEST_CASE("MIPLIB 3 stein27") { check_miplib("miplib3/stein27.mps.gz"); }
+TEST_CASE("MIPLIB 3 lseu") { check_miplib("miplib3/lseu.mps.gz"); }
+TEST_CASE("MIPLIB 3 p0282") { check_miplib("miplib3/p0282.mps.gz"); }
+TEST_CASE("MIPLIB 3 p0201") { check_miplib("miplib3/p0201.mps.gz"); }
+TEST_CASE("MIPLIB 3 bell5") { check_miplib("miplib3/bell5.mps.gz"); }
+
+TEST_CASE("a lazy family with no rows in the LP gives the brute-force optimum") {
+    const int n = 13;
+    const double w[n] = {5, 3, 8, 2, 7, 4, 6, 9, 1, 5, 8, 3, 6};
+    lp::lp_problem p;
+    p.sense = lp::objective_sense::maximize;
+    for (int i = 0; i < n; ++i) p.add_column(w[i], 0, 1, {}, {}, std::string("x").append(std::to_string(i)), lp::var_kind::integer);
+    double best = 0;
+    for (int mask = 0; mask < (1 << n); ++mask) {
+        bool ok = true;
+        double v = 0;
+        for (int i = 0; i < n && ok; ++i)
+            if (mask >> i & 1) {
+                ok = !(mask >> ((i + 1) % n) & 1);
+                v += w[i];
+            }
+        if (ok) best = std::max(best, v);
+    }
+    cycle_packing family{n};
+    mip::branch_and_cut<> bc(p);
+    bc.add_separator(family);
+    REQUIRE(bc.solve() == termination::optimal);
+    CHECK(bc.objective() == doctest::Approx(best));
+    CHECK(family.check(bc.solution()));
+    REQUIRE(bc.separator_stats().size() == 1);
+    CHECK(bc.separator_stats()[0].enforce_calls > 0);
+    CHECK(bc.statistics().lazy > 0);
+}
+
+TEST_CASE("a two-level objective gives what solving the levels by hand gives") {
+    // Level 1: fewest items covering each of 4 demands; level 2: cheapest among those.
+    // items cover sets: {0,1} c=5, {2,3} c=5, {0,2} c=1, {1,3} c=1, {0,1,2} c=9, {3} c=1
+    const std::vector<std::vector<int>> covers = {{0, 1}, {2, 3}, {0, 2}, {1, 3}, {0, 1, 2}, {3}};
+    const double cost[] = {5, 5, 1, 1, 9, 1};
+    auto build = [&](model& m, std::vector<var>& x) {
+        x = m.add_vars(covers.size(), 0, 1, var_type::binary, "x");
+        for (int d = 0; d < 4; ++d) {
+            linear_expr e;
+            for (std::size_t k = 0; k < covers.size(); ++k)
+                if (std::count(covers[k].begin(), covers[k].end(), d)) e += x[k];
+            m.add_constraint(e >= 1);
+        }
+    };
+    model m;
+    std::vector<var> x;
+    build(m, x);
+    m.add_objective(sum(x), objective_sense::minimize, 2, 0, 0, "items");
+    m.add_objective(dot(x, std::vector<double>(cost, cost + 6)), objective_sense::minimize, 1, 0, 0, "cost");
+    const solution s = solve(m);
+    REQUIRE(s.status() == termination::optimal);
+
+    // By hand: level 1 alone, then level 2 with sum(x) <= z1.
+    model a;
+    std::vector<var> xa;
+    build(a, xa);
+    a.set_objective(sum(xa));
+    const solution s1 = solve(a);
+    REQUIRE(s1.status() == termination::optimal);
+    CHECK(s1.objective_value() == doctest::Approx(2));
+    a.add_constraint(sum(xa) <= s1.objective_value());
+    a.set_objective(dot(xa, std::vector<double>(cost, cost + 6)));
+    const solution s2 = solve(a);
+    REQUIRE(s2.status() == termination::optimal);
+    CHECK(s.objective_value() == doctest::Approx(s2.objective_value()));
+    CHECK(s.objective_value() == doctest::Approx(2)); // {0,2} and {1,3}
+    CHECK(s.value(sum(x)) == doctest::Approx(2));
+}
+
+TEST_CASE("infeasible MIPs, starts and limits") {
+    {
+        // 2x = 1 with x integer: LP feasible, integer infeasible.
+        lp::lp_problem p;
+        p.row_lower = {1};
+        p.row_upper = {1};
+        const int r0[] = {0};
+        const double two[] = {2};
+        p.add_column(1, 0, 10, r0, two, "x", lp::var_kind::integer);
+        mip::branch_and_cut<> bc(p);
+        CHECK(bc.solve() == termination::infeasible);
+        CHECK_FALSE(bc.has_solution());
+    }
+    const lp::lp_problem p = io::read_mps(test::data_path("miplib3/p0033.mps.gz"));
+    {
+        // A start at the known optimum is accepted and stays optimal.
+        mip::branch_and_cut<> first(p);
+        REQUIRE(first.solve() == termination::optimal);
+        mip::branch_and_cut<> bc(p);
+        CHECK(bc.add_start(first.solution()));
+        REQUIRE(bc.solve() == termination::optimal);
+        CHECK(bc.objective() == doctest::Approx(3089));
+        // An infeasible start is rejected.
+        std::vector<double> bad(p.num_cols(), 1.0);
+        mip::branch_and_cut<> bc2(p);
+        CHECK_FALSE(bc2.add_start(bad));
+    }
+    {
+        std::atomic<bool> stop{true};
+        mip::mip_options o;
+        o.lim.stop = &stop;
+        mip::branch_and_cut<> bc(p, o);
+        CHECK(bc.solve() == termination::interrupted);
+    }
+    {
+        mip::mip_options o;
+        o.lim.node_limit = 1;
+        o.dive_every = 0;
+        mip::branch_and_cut<> bc(p, o);
+        const termination t = bc.solve();
+        CHECK((t == termination::node_limit || t == termination::optimal));
+        CHECK(bc.bound() <= 3089 + 1e-6);
+    }
+}
