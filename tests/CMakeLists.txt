@@ -2,11 +2,12 @@
 # files mirror include/scanplan/. Suites named "long" are labelled long and
 # are not run by .ci/run.
 find_package(doctest REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 include(doctest)
 
 file(GLOB_RECURSE SCANPLAN_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.test.cpp)
 add_executable(scanplan_tests main.cpp ${SCANPLAN_TEST_SOURCES})
-target_link_libraries(scanplan_tests PRIVATE scanplan::scanplan doctest::doctest scanplan_warnings)
+target_link_libraries(scanplan_tests PRIVATE scanplan::scanplan doctest::doctest nlohmann_json::nlohmann_json scanplan_warnings)
 target_compile_definitions(scanplan_tests PRIVATE
   SCANPLAN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   $<$<TARGET_EXISTS:scanplan_cli>:SCANPLAN_CLI="$<TARGET_FILE:scanplan_cli>">)

@@ -134,6 +134,7 @@ struct lp_problem {
         col_lower.push_back(lower);
         col_upper.push_back(upper);
         col_kind.push_back(kind);
+        col_names.resize(cost.size() - 1); // names may have been left empty
         col_names.push_back(std::move(col_name));
         return num_cols() - 1;
     }
@@ -153,6 +154,7 @@ struct lp_problem {
                 throw invalid_argument("lp.add_row", "column index " + std::to_string(cols[k]) + " out of range");
             t.push_back({num_rows(), cols[k], values[k]});
         }
+        row_names.resize(row_lower.size()); // names may have been left empty
         row_lower.push_back(lower);
         row_upper.push_back(upper);
         row_names.push_back(std::move(row_name));

@@ -142,6 +142,65 @@ public:
         return i;
     }
 
+    /// Removes rows whose logical is basic (slack rows: their removal keeps
+    /// the basis valid). Returns the new index of every old row (-1 when removed).
+    /// Throws invalid_argument for a row whose logical is nonbasic.
+    std::vector<int> remove_slack_rows(std::span<const int> rows) {
+        std::vector<char> gone(m_, 0);
+        for (int i : rows) {
+            if (i < 0 || i >= m_) throw invalid_argument("simplex.index", "row " + std::to_string(i) + " out of range");
+            if (stat_[n_ + i] != basis_status::basic)
+                throw invalid_argument("simplex.remove_rows", "row " + std::to_string(i) + " is not slack (its logical is nonbasic)");
+            gone[i] = 1;
+        }
+        std::vector<int> map(m_, -1);
+        int next = 0;
+        for (int i = 0; i < m_; ++i)
+            if (!gone[i]) map[i] = next++;
+        if (next == m_) return map;
+        for (auto& column : col_) {
+            std::size_t w = 0;
+            for (auto [i, a] : column)
+                if (!gone[i]) column[w++] = {map[i], a};
+            column.resize(w);
+        }
+        auto compact_vars = [&](auto& v) {
+            std::size_t w = static_cast<std::size_t>(n_);
+            for (int i = 0; i < m_; ++i)
+                if (!gone[i]) v[w++] = v[static_cast<std::size_t>(n_ + i)];
+            v.resize(w);
+        };
+        compact_vars(lo_);
+        compact_vars(up_);
+        compact_vars(cost_);
+        compact_vars(stat_);
+        compact_vars(x_);
+        compact_vars(d_);
+        compact_vars(devex_);
+        if (work_cost_.size() == static_cast<std::size_t>(n_ + m_)) compact_vars(work_cost_);
+        std::vector<int> head;
+        std::vector<double> dse;
+        for (int k = 0; k < m_; ++k) {
+            const int j = head_[k];
+            if (j >= n_ && gone[j - n_]) continue;
+            head.push_back(j >= n_ ? n_ + map[j - n_] : j);
+            dse.push_back(k < static_cast<int>(dse_.size()) ? dse_[k] : 1.0);
+        }
+        head_ = std::move(head);
+        dse_ = std::move(dse);
+        std::vector<double> rs;
+        for (int i = 0; i < m_; ++i)
+            if (!gone[i]) rs.push_back(rowscale_[i]);
+        rowscale_ = std::move(rs);
+        vec y(next);
+        for (int i = 0; i < m_; ++i)
+            if (!gone[i]) y[map[i]] = y_[i];
+        y_ = std::move(y);
+        m_ = next;
+        need_refactor_ = true;
+        return map;
+    }
+
     /// Appends a column, nonbasic at the bound nearest zero.
     int add_column(double c, double lower, double upper, std::span<const int> rows = {},
                    std::span<const double> vals = {}) {

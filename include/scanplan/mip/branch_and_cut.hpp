@@ -463,6 +463,18 @@ private:
         }
     }
 
+    /// Takes the cuts (not lazy rows) that are slack at the root optimum out
+    /// of the LP; they stay in the pool and come back when violated.
+    void drop_slack_cuts() {
+        std::vector<int> rows;
+        for (const auto& e : pool_.entries())
+            if (e.lp_row >= 0 && !e.lazy && lp_->is_basic(n_ + e.lp_row)) rows.push_back(e.lp_row);
+        if (rows.empty()) return;
+        const std::vector<int> map = lp_->remove_slack_rows(rows);
+        for (auto& e : pool_.entries())
+            if (e.lp_row >= 0) e.lp_row = map[e.lp_row];
+    }
+
     int gomory_round() {
         std::vector<cut> cuts = detail::gomory_cuts(*lp_, is_int_, opt_.gomory_per_round, opt_.tol);
         cut_sink sink;
@@ -685,6 +697,7 @@ private:
             if (nd.depth == 0) {
                 stats_.root_bound = z;
                 stats_.root_seconds = clock_.elapsed_s();
+                drop_slack_cuts();
             }
             if (z >= cutoff()) return outcome::pruned;
             if (integral_point) {

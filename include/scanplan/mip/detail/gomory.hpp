@@ -19,6 +19,7 @@ inline std::vector<cut> gomory_cuts(const lp::simplex_solver& lp, const std::vec
     constexpr double min_fraction = 0.01;     // skip rows whose basic value is nearly integral
     constexpr double max_dynamism = 1e6;      // largest |g| / smallest |g| kept
     constexpr double coefficient_floor = 1e-9;
+    constexpr double max_density = 0.5;       // at most this fraction of the columns (plus 10)
     const int n = lp.num_cols(), m = lp.num_rows();
     struct row_choice {
         int pos;
@@ -100,6 +101,7 @@ inline std::vector<cut> gomory_cuts(const lp::simplex_solver& lp, const std::vec
                 gmin = std::min(gmin, std::abs(g[j]));
             }
         if (c.index.empty() || gmax / gmin > max_dynamism) continue;
+        if (static_cast<double>(c.index.size()) > max_density * n + 10) continue; // dense rows slow every LP
         c.lower = rhs;
         c.upper = lp::inf;
         for (double& v : c.value)

@@ -1,0 +1,117 @@
+// Tests of the scanplan program: exit codes, JSON output and error messages
+// that name the file, line and problem (run as a child process).
+#include <doctest/doctest.h>
+
+#ifdef SCANPLAN_CLI // built only with the scanplan program
+
+#include <nlohmann/json.hpp>
+
+#include "../support/known_answers.hpp"
+
+#include <array>
+#include <cstdio>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct run_result {
+    int exit_code;
+    std::string out; ///< stdout and stderr together
+};
+
+run_result run(const std::string& arguments) {
+    const std::string cmd = std::string(SCANPLAN_CLI) + " " + arguments + " 2>&1";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    REQUIRE(pipe != nullptr);
+    std::string out;
+    std::array<char, 4096> buf{};
+    while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+    const int status = pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+run_result run_stdout(const std::string& arguments) {
+    const std::string cmd = std::string(SCANPLAN_CLI) + " " + arguments + " 2>/dev/null";
+    FILE* pipe = popen(cmd.c_str(), "r");
+    REQUIRE(pipe != nullptr);
+    std::string out;
+    std::array<char, 4096> buf{};
+    while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
+    const int status = pclose(pipe);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+} // namespace
+
+TEST_CASE("scanplan solve --json on Netlib afiro") {
+    const auto r = run_stdout("solve " + scanplan::test::data_path("netlib/afiro.mps.gz") + " --json");
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["status"] == "optimal");
+    CHECK(j["objective"].get<double>() == doctest::Approx(-4.6475314286e+02).epsilon(1e-9));
+    CHECK(j["iterations"].get<long long>() > 0);
+    CHECK(j.contains("time_s"));
+}
+
+TEST_CASE("scanplan solve --json on a MIP reports nodes, bound and gap") {
+    const auto r = run_stdout("solve " + scanplan::test::data_path("miplib3/p0033.mps.gz") + " --json");
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["status"] == "optimal");
+    CHECK(j["objective"].get<double>() == doctest::Approx(3089));
+    CHECK(j["bound"].get<double>() == doctest::Approx(3089));
+    CHECK(j["gap"].get<double>() == doctest::Approx(0.0));
+    CHECK(j["nodes"].get<long long>() >= 1);
+}
+
+TEST_CASE("bad MPS input: exit code 2 and a message naming the file, line and problem") {
+    struct bad_case {
+        const char* file;
+        const char* id;
+        const char* where;
+    };
+    const bad_case cases[] = {
+        {"mps_unknown_row.mps", "mps.unknown_row", "mps_unknown_row.mps:7"},
+        {"mps_bad_number.mps", "mps.bad_number", "mps_bad_number.mps:6"},
+        {"mps_duplicate_entry.mps", "mps.duplicate_entry", "mps_duplicate_entry.mps:7"},
+        {"mps_missing_columns.mps", "mps.missing_section", "mps_missing_columns.mps:"},
+        {"mps_truncated.mps", "mps.missing_endata", "mps_truncated.mps:"},
+        {"mps_garbage.mps", "parse_error.mps", "mps_garbage.mps:"},
+    };
+    for (const auto& c : cases) {
+        CAPTURE(c.file);
+        const auto r = run("solve " + scanplan::test::data_path(std::string("bad/") + c.file));
+        CHECK(r.exit_code == 2);
+        CHECK(r.out.find(c.id) != std::string::npos);
+        CHECK(r.out.find(c.where) != std::string::npos);
+        CHECK(r.out.find("scanplan: error:") != std::string::npos);
+    }
+    const auto missing = run("solve /nonexistent/file.mps");
+    CHECK(missing.exit_code == 2);
+    CHECK(missing.out.find("/nonexistent/file.mps") != std::string::npos);
+}
+
+TEST_CASE("usage errors: unknown commands and flags, nonsense values") {
+    CHECK(run("frobnicate").exit_code == 2);
+    CHECK(run("solve").exit_code == 2);
+    const auto flag = run("solve " + scanplan::test::data_path("netlib/afiro.mps.gz") + " --bogus");
+    CHECK(flag.exit_code == 2);
+    CHECK(flag.out.find("--bogus") != std::string::npos);
+    const auto value = run("solve " + scanplan::test::data_path("netlib/afiro.mps.gz") + " --time-limit -3");
+    CHECK(value.exit_code == 2);
+    CHECK(value.out.find("--time-limit") != std::string::npos);
+}
+
+TEST_CASE("an infeasible LP exits with its own code") {
+    const std::string path = "/tmp/scanplan_cli_infeasible.mps";
+    FILE* f = std::fopen(path.c_str(), "w");
+    REQUIRE(f != nullptr);
+    std::fputs("NAME INF\nROWS\n N COST\n G R1\n L R2\nCOLUMNS\n X COST 1 R1 1\n X R2 1\nRHS\n RHS R1 2 R2 1\nENDATA\n", f);
+    std::fclose(f);
+    const auto r = run_stdout("solve " + path + " --json");
+    CHECK(r.exit_code == 3);
+    CHECK(nlohmann::json::parse(r.out)["status"] == "infeasible");
+}
+
+#endif // SCANPLAN_CLI
