@@ -20,6 +20,7 @@ endif()
 include(GNUInstallDirs)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(ZLIB REQUIRED)
+find_package(Boost 1.74 REQUIRED) # Boost.Graph (header-only parts) for graph/
 
 # scanplan_add_layer(<name> DEPENDS <targets...>): an INTERFACE target
 # scanplan::<name> over include/, exported under that name.
@@ -43,7 +44,8 @@ scanplan_add_layer(lp DEPENDS scanplan_core Eigen3::Eigen)
 scanplan_add_layer(mip DEPENDS scanplan_lp)
 scanplan_add_layer(model DEPENDS scanplan_mip)
 scanplan_add_layer(io DEPENDS scanplan_model ZLIB::ZLIB)
-scanplan_add_layer(scanplan DEPENDS scanplan_io)
+scanplan_add_layer(graph DEPENDS scanplan_model Boost::headers)
+scanplan_add_layer(scanplan DEPENDS scanplan_io scanplan_graph)
 
 # --- install and find_package(scanplan) -------------------------------------
 include(CMakePackageConfigHelpers)

@@ -1,11 +1,13 @@
-// The scanplan program: subcommands over the library (solve MPS models now;
-// tsp, inspect and plan as their layers land). Errors go to stderr with exit code 2.
+// The scanplan program: subcommands over the library (solve MPS models, tsp;
+// inspect and plan as their layers land). Errors go to stderr with exit code 2.
 #include "exit_codes.hpp"
 #include "solve_command.hpp"
+#include "tsp_command.hpp"
 
 #include <scanplan/core/error.hpp>
 
 #include <atomic>
+#include <cstdio>
 #include <csignal>
 #include <cstring>
 #include <exception>
@@ -24,10 +26,27 @@ extern "C" void on_interrupt(int) {
     }
 }
 
+/// The message with control and non-ASCII bytes shown as \xNN, so a garbage
+/// input file cannot garble the terminal.
+std::string printable(const std::string& text) {
+    std::string out;
+    for (unsigned char c : text) {
+        if (c >= 0x20 && c < 0x7f) {
+            out += static_cast<char>(c);
+        } else {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\x%02x", c);
+            out += buf;
+        }
+    }
+    return out;
+}
+
 constexpr const char* usage =
     "usage: scanplan <command> [options]\n"
     "commands:\n"
-    "  solve FILE.mps[.gz]   solve a linear program (see scanplan solve --help)\n"
+    "  solve FILE.mps[.gz]   solve an LP or MIP (see scanplan solve --help)\n"
+    "  tsp FILE.tsp          solve a TSPLIB instance exactly (see scanplan tsp --help)\n"
     "  version               print the version\n";
 
 } // namespace
@@ -42,6 +61,7 @@ int main(int argc, char** argv) {
     const std::string command = argv[1];
     try {
         if (command == "solve") return scanplan::cli::solve_command(argc, argv, stop_requested);
+        if (command == "tsp") return scanplan::cli::tsp_command(argc, argv, stop_requested);
         if (command == "version") {
             std::cout << "scanplan 0.1.0\n";
             return scanplan::cli::exit_ok;
@@ -49,10 +69,10 @@ int main(int argc, char** argv) {
         std::cerr << "scanplan: error: unknown command '" << command << "'\n" << usage;
         return scanplan::cli::exit_bad_input;
     } catch (const scanplan::error& e) {
-        std::cerr << "scanplan: error: " << e.what() << "\n";
+        std::cerr << "scanplan: error: " << printable(e.what()) << "\n";
         return scanplan::cli::exit_bad_input;
     } catch (const std::exception& e) {
-        std::cerr << "scanplan: internal error: " << e.what() << "\n";
+        std::cerr << "scanplan: internal error: " << printable(e.what()) << "\n";
         return scanplan::cli::exit_internal;
     }
 }

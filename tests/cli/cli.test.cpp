@@ -115,3 +115,27 @@ TEST_CASE("an infeasible LP exits with its own code") {
 }
 
 #endif // SCANPLAN_CLI
+
+#ifdef SCANPLAN_CLI
+TEST_CASE("scanplan tsp --json on ulysses16 returns the optimal tour") {
+    const auto r = run_stdout("tsp " + scanplan::test::data_path("tsplib/ulysses16.tsp") + " --json");
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["status"] == "optimal");
+    CHECK(j["length"].get<long long>() == 6859);
+    CHECK(j["tour"].size() == 16);
+    CHECK(j.contains("nodes"));
+    CHECK(j.contains("time_s"));
+}
+
+TEST_CASE("bad TSPLIB input: exit code 2 with the line") {
+    const std::string path = "/tmp/scanplan_cli_bad.tsp";
+    FILE* f = std::fopen(path.c_str(), "w");
+    REQUIRE(f != nullptr);
+    std::fputs("NAME : bad\nTYPE : TSP\nDIMENSION : 3\nEDGE_WEIGHT_TYPE : EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1.2.3 0\n3 1 1\nEOF\n", f);
+    std::fclose(f);
+    const auto r = run("tsp " + path);
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.find("scanplan_cli_bad.tsp:7") != std::string::npos);
+}
+#endif

@@ -1,0 +1,66 @@
+// `scanplan tsp FILE.tsp`: reads a TSPLIB instance and solves it exactly by
+// branch-and-cut, printing the tour length or one JSON object with the tour.
+#pragma once
+
+#include "args.hpp"
+#include "exit_codes.hpp"
+
+#include <scanplan/graph/tsp.hpp>
+#include <scanplan/io/tsplib.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <cstdio>
+#include <iostream>
+
+namespace scanplan::cli {
+
+inline constexpr const char* tsp_usage =
+    "usage: scanplan tsp FILE.tsp [--time-limit S] [--json] [--quiet]\n"
+    "  Solves a symmetric TSPLIB instance (EUC_2D, CEIL_2D, ATT, GEO, EXPLICIT) to proven optimality.\n"
+    "  --time-limit S  stop after S seconds with the best tour so far (status time_limit)\n"
+    "  --json          print {status, length, tour (0-based), bound, nodes, time_s}\n"
+    "  --quiet         no progress log\n";
+
+inline int tsp_command(int argc, char** argv, const std::atomic<bool>& stop) {
+    args a(argc, argv, 2, {"--time-limit"}, {"--json", "--quiet", "--help"});
+    if (a.has("--help")) {
+        std::cout << tsp_usage;
+        return exit_ok;
+    }
+    if (a.positional().size() != 1) throw args::usage(std::string("tsp needs exactly one file\n") + tsp_usage);
+    const io::tsp_instance inst = io::read_tsplib(a.positional()[0]);
+    graph::tsp_options opt;
+    opt.lim.time_limit_s = a.number("--time-limit", opt.lim.time_limit_s, true);
+    opt.lim.stop = &stop;
+    const bool json = a.has("--json");
+    if (!a.has("--quiet"))
+        opt.log.sink = [json](std::string_view line) { (json ? std::cerr : std::cout) << line << std::endl; };
+    const auto dist = [&inst](int i, int j) { return static_cast<double>(inst.distance(i, j)); };
+    const graph::tsp_result r = graph::solve_tsp(inst.dimension, dist, opt);
+    if (json) {
+        nlohmann::json j;
+        j["status"] = std::string(to_string(r.status));
+        j["length"] = r.tour.empty() ? nlohmann::json(nullptr) : nlohmann::json(inst.tour_length(r.tour));
+        j["tour"] = r.tour;
+        j["bound"] = r.bound;
+        j["nodes"] = r.nodes;
+        j["root_bound"] = r.root_bound;
+        j["core_edges"] = r.core_edges;
+        j["time_s"] = r.seconds;
+        std::cout << j.dump() << "\n";
+    } else {
+        std::printf("instance    %s (%d cities, %s)\n", inst.name.c_str(), inst.dimension, inst.edge_weight_type.c_str());
+        std::printf("status      %s\n", std::string(to_string(r.status)).c_str());
+        if (!r.tour.empty()) std::printf("length      %lld\n", inst.tour_length(r.tour));
+        std::printf("bound       %.6f (subtour LP %.6f)\n", r.bound, r.root_bound);
+        std::printf("nodes       %lld, core edges %d (priced %d), root cuts %d\n", static_cast<long long>(r.nodes),
+                    r.core_edges, r.priced_edges, r.cuts);
+        std::printf("time        %.3f s\n", r.seconds);
+    }
+    if (is_limit(r.status) && !r.tour.empty()) return exit_stopped;
+    return exit_code_for(r.status);
+}
+
+} // namespace scanplan::cli

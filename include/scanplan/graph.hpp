@@ -1,0 +1,11 @@
+// Umbrella header of the graph layer: plain-data graph algorithms, the
+// subtour, blossom, connectivity and bridge separators, tour heuristics and the exact TSP.
+#pragma once
+
+#include "graph/algorithms.hpp"
+#include "graph/blossom_separator.hpp"
+#include "graph/bridge_separator.hpp"
+#include "graph/connectivity_separator.hpp"
+#include "graph/subtour_separator.hpp"
+#include "graph/tour_heuristics.hpp"
+#include "graph/tsp.hpp"

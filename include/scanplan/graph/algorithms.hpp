@@ -1,0 +1,177 @@
+// Plain-data graph algorithms for the separators: connected components,
+// global and s-t minimum cuts, bridges. Boost.Graph inside, std types outside.
+#pragma once
+
+#include "../core/error.hpp"
+#include "../core/tolerances.hpp"
+#include "detail/boost_graphs.hpp"
+#include "detail/bridges.hpp"
+
+#include <boost/graph/connected_components.hpp>
+#include <boost/graph/one_bit_color_map.hpp>
+#include <boost/graph/push_relabel_max_flow.hpp>
+#include <boost/graph/stoer_wagner_min_cut.hpp>
+
+#include <algorithm>
+#include <limits>
+#include <span>
+#include <utility>
+#include <vector>
+
+namespace scanplan::graph {
+
+/// An undirected edge {u, v} with weight (or capacity) w.
+struct weighted_edge {
+    int u;
+    int v;
+    double w;
+};
+
+/// A cut: its weight and one shore (node indices, ascending).
+struct cut_side {
+    double value;
+    std::vector<int> side;
+};
+
+/// Connected components of the graph on nodes 0..n-1 with the edges whose
+/// weight is > threshold. Every node is in exactly one component (isolated
+/// nodes are singletons). Components are ordered by their smallest node and
+/// each lists its nodes ascending.
+inline std::vector<std::vector<int>> components(int n, std::span<const weighted_edge> edges, double threshold) {
+    detail::check_node_count(n, "graph::components");
+    detail::undirected_graph g(static_cast<std::size_t>(n));
+    for (const weighted_edge& e : edges) {
+        detail::check_node(n, e.u, "graph::components");
+        detail::check_node(n, e.v, "graph::components");
+        if (e.w > threshold && e.u != e.v) boost::add_edge(e.u, e.v, e.w, g);
+    }
+    std::vector<int> comp(static_cast<std::size_t>(n), -1);
+    const int count = n == 0 ? 0 : boost::connected_components(g, comp.data());
+    // Renumber by smallest node (boost numbers in discovery order, which is
+    // the same for vecS, but the contract should not depend on it).
+    std::vector<int> renumber(static_cast<std::size_t>(count), -1);
+    std::vector<std::vector<int>> out;
+    out.reserve(static_cast<std::size_t>(count));
+    for (int v = 0; v < n; ++v) {
+        int& r = renumber[comp[v]];
+        if (r < 0) {
+            r = static_cast<int>(out.size());
+            out.emplace_back();
+        }
+        out[r].push_back(v);
+    }
+    return out;
+}
+
+/// Weight of the edges with exactly one end in the set marked by `in_side`.
+inline double cut_weight(std::span<const weighted_edge> edges, const std::vector<char>& in_side) {
+    double s = 0.0;
+    for (const weighted_edge& e : edges)
+        if (in_side[e.u] != in_side[e.v]) s += e.w;
+    return s;
+}
+
+/// Exact global minimum cut (Stoer-Wagner) of the graph on nodes 0..n-1
+/// (n >= 2, weights >= 0, parallel edges add up, self-loops are ignored).
+/// `side` is the shore not containing node 0: non-empty and not all nodes.
+/// A disconnected graph gives value 0 and the nodes outside node 0's component.
+inline cut_side global_min_cut(int n, std::span<const weighted_edge> edges) {
+    if (n < 2) throw invalid_argument("graph.min_cut_size", "graph::global_min_cut: needs at least two nodes");
+    for (const weighted_edge& e : edges) {
+        detail::check_node(n, e.u, "graph::global_min_cut");
+        detail::check_node(n, e.v, "graph::global_min_cut");
+        detail::check_weight(e.w, "graph::global_min_cut");
+    }
+    std::vector<char> in_side(static_cast<std::size_t>(n), 0);
+    const auto comps = components(n, edges, -std::numeric_limits<double>::infinity());
+    if (comps.size() > 1) {
+        cut_side c{0.0, {}};
+        for (std::size_t k = 1; k < comps.size(); ++k) c.side.insert(c.side.end(), comps[k].begin(), comps[k].end());
+        std::sort(c.side.begin(), c.side.end());
+        return c;
+    }
+    detail::undirected_graph g(static_cast<std::size_t>(n));
+    for (const weighted_edge& e : edges)
+        if (e.u != e.v) boost::add_edge(e.u, e.v, e.w, g);
+    auto parity = boost::make_one_bit_color_map(static_cast<std::size_t>(n), boost::get(boost::vertex_index, g));
+    boost::stoer_wagner_min_cut(g, boost::get(boost::edge_weight, g), boost::parity_map(parity));
+    cut_side c{0.0, {}};
+    const bool zero_parity = boost::get(parity, 0);
+    for (int v = 0; v < n; ++v)
+        if (boost::get(parity, static_cast<std::size_t>(v)) != zero_parity) {
+            c.side.push_back(v);
+            in_side[v] = 1;
+        }
+    c.value = cut_weight(edges, in_side); // the weight of the reported shore, exactly
+    return c;
+}
+
+/// Minimum s-t cut of the undirected graph on nodes 0..n-1 (each edge a
+/// capacity w >= 0 both ways) by push-relabel max-flow. `side` is the
+/// shore containing s (the nodes reachable from s in the residual network;
+/// residuals up to tol.zero times the total capacity count as saturated);
+/// `value` is the weight of the edges leaving it, which equals the max flow.
+inline cut_side min_st_cut(int n, std::span<const weighted_edge> edges, int s, int t, const tolerances& tol = {}) {
+    detail::check_node(n, s, "graph::min_st_cut");
+    detail::check_node(n, t, "graph::min_st_cut");
+    if (s == t) throw invalid_argument("graph.min_cut_terminals", "graph::min_st_cut: s and t are the same node");
+    detail::flow_graph g(static_cast<std::size_t>(n));
+    double total = 0.0;
+    auto add_arc = [&g](int a, int b, double cap) {
+        const auto e = boost::add_edge(a, b, g).first;
+        const auto r = boost::add_edge(b, a, g).first;
+        g[e].capacity = cap;
+        g[r].capacity = 0.0;
+        g[e].reverse = r;
+        g[r].reverse = e;
+    };
+    for (const weighted_edge& e : edges) {
+        detail::check_node(n, e.u, "graph::min_st_cut");
+        detail::check_node(n, e.v, "graph::min_st_cut");
+        detail::check_weight(e.w, "graph::min_st_cut");
+        if (e.u == e.v || e.w == 0.0) continue;
+        add_arc(e.u, e.v, e.w);
+        add_arc(e.v, e.u, e.w);
+        total += e.w;
+    }
+    boost::push_relabel_max_flow(g, static_cast<std::size_t>(s), static_cast<std::size_t>(t),
+                                 boost::capacity_map(boost::get(&detail::flow_arc::capacity, g))
+                                     .residual_capacity_map(boost::get(&detail::flow_arc::residual, g))
+                                     .reverse_edge_map(boost::get(&detail::flow_arc::reverse, g))
+                                     .vertex_index_map(boost::get(boost::vertex_index, g)));
+    const double saturated = tol.zero * std::max(1.0, total);
+    std::vector<char> in_side(static_cast<std::size_t>(n), 0);
+    auto reach = [&](bool avoid_t) { // breadth-first search over unsaturated arcs
+        std::fill(in_side.begin(), in_side.end(), 0);
+        std::vector<int> queue{s};
+        in_side[s] = 1;
+        for (std::size_t head = 0; head < queue.size(); ++head)
+            for (auto [it, end] = boost::out_edges(static_cast<std::size_t>(queue[head]), g); it != end; ++it) {
+                const auto w = static_cast<int>(boost::target(*it, g));
+                if (!in_side[w] && !(avoid_t && w == t) && g[*it].residual > saturated) {
+                    in_side[w] = 1;
+                    queue.push_back(w);
+                }
+            }
+    };
+    reach(false);
+    if (in_side[t]) reach(true); // only after numerical trouble: still an s-t cut, weighed exactly below
+    cut_side c{cut_weight(edges, in_side), {}};
+    for (int v = 0; v < n; ++v)
+        if (in_side[v]) c.side.push_back(v);
+    return c;
+}
+
+/// Indices (ascending) of the bridges of the undirected multigraph on nodes
+/// 0..n-1: the edges whose removal disconnects their component. A doubled
+/// edge is not a bridge; self-loops never are.
+inline std::vector<int> bridges(int n, std::span<const std::pair<int, int>> edges) {
+    detail::check_node_count(n, "graph::bridges");
+    for (const auto& [u, v] : edges) {
+        detail::check_node(n, u, "graph::bridges");
+        detail::check_node(n, v, "graph::bridges");
+    }
+    return detail::tarjan_bridges(n, edges);
+}
+
+} // namespace scanplan::graph

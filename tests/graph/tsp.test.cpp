@@ -1,0 +1,61 @@
+// Tests of graph/tsp.hpp and graph/tour_heuristics.hpp: TSPLIB instances to
+// their published optimal lengths with a valid tour, and hand-checked heuristics.
+#include <doctest/doctest.h>
+
+#include <scanplan/graph/tsp.hpp>
+#include <scanplan/io/tsplib.hpp>
+
+#include "../support/known_answers.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+using namespace scanplan;
+
+namespace {
+
+void check_tsplib(const std::string& name) {
+    const auto optima = test::known_optima("tsplib/");
+    const std::string file = "tsplib/" + name + ".tsp";
+    REQUIRE(optima.count(file) == 1);
+    const io::tsp_instance inst = io::read_tsplib(test::data_path(file));
+    const auto d = [&inst](int i, int j) { return static_cast<double>(inst.distance(i, j)); };
+    const graph::tsp_result r = graph::solve_tsp(inst.dimension, d);
+    REQUIRE(r.status == termination::optimal);
+    // A valid tour: a permutation of all cities (tour_length throws otherwise).
+    REQUIRE(static_cast<int>(r.tour.size()) == inst.dimension);
+    std::vector<int> sorted = r.tour;
+    std::sort(sorted.begin(), sorted.end());
+    for (int k = 0; k < inst.dimension; ++k) CHECK(sorted[k] == k);
+    CHECK(inst.tour_length(r.tour) == static_cast<long long>(optima.at(file)));
+    CHECK(r.length == doctest::Approx(optima.at(file)));
+    CHECK(r.bound == doctest::Approx(optima.at(file)));
+    CHECK(r.root_bound <= optima.at(file) + 1e-6);
+}
+
+} // namespace
+
+TEST_CASE("TSPLIB ulysses16 (GEO)") { check_tsplib("ulysses16"); }
+TEST_CASE("TSPLIB att48 (ATT)") { check_tsplib("att48"); }
+TEST_CASE("TSPLIB berlin52") { check_tsplib("berlin52"); }
+TEST_CASE("TSPLIB st70") { check_tsplib("st70"); }
+TEST_CASE("TSPLIB eil76") { check_tsplib("eil76"); }
+TEST_CASE("TSPLIB kroA100") { check_tsplib("kroA100"); }
+TEST_CASE("TSPLIB ch130") { check_tsplib("ch130"); }
+TEST_SUITE("long") {
+    TEST_CASE("TSPLIB kroA200") { check_tsplib("kroA200"); }
+}
+
+TEST_CASE("2-opt removes a crossing and Or-opt moves a stray city") {
+    // Unit square visited 0,2,1,3 crosses itself (length 2 + 2 sqrt 2); optimum 4.
+    const double px[] = {0, 1, 1, 0}, py[] = {0, 0, 1, 1};
+    const auto d = [&](int i, int j) { return std::hypot(px[i] - px[j], py[i] - py[j]); };
+    std::vector<int> tour = {0, 2, 1, 3};
+    CHECK(graph::tour_length(tour, d) == doctest::Approx(2 + 2 * std::sqrt(2.0)));
+    CHECK(graph::improve_tour(tour, d) == doctest::Approx(4.0));
+    // Cities on a line 0..5 with city 5 visited between 1 and 2: optimum is 2 * 5 = 10.
+    const auto line = [](int i, int j) { return std::abs(double(i - j)); };
+    std::vector<int> t2 = {0, 1, 5, 2, 3, 4};
+    CHECK(graph::tour_length(t2, line) == doctest::Approx(1 + 4 + 3 + 1 + 1 + 4));
+    CHECK(graph::improve_tour(t2, line) == doctest::Approx(10.0));
+}
