@@ -152,6 +152,18 @@ TEST_CASE("a two-level objective gives what solving the levels by hand gives") {
     CHECK(s.value(sum(x)) == doctest::Approx(2));
 }
 
+TEST_CASE("objective tolerances do not compound across levels") {
+    // min a (abs_tol 1, optimum 0), then max a, then max a: a may rise to 1, not further.
+    model m;
+    const var a = m.add_continuous(0, 10, "a");
+    m.add_objective(linear_expr(a), objective_sense::minimize, 3, 1.0, 0.0, "low a");
+    m.add_objective(linear_expr(a), objective_sense::maximize, 2, 0.0, 0.0, "high a");
+    m.add_objective(linear_expr(a), objective_sense::maximize, 1, 0.0, 0.0, "higher a");
+    const solution s = solve(m);
+    REQUIRE(s.status() == termination::optimal);
+    CHECK(s.value(a) == doctest::Approx(1.0));
+}
+
 TEST_CASE("infeasible MIPs, starts and limits") {
     {
         // 2x = 1 with x integer: LP feasible, integer infeasible.

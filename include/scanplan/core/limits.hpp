@@ -13,8 +13,8 @@ struct limits {
     double time_limit_s = std::numeric_limits<double>::infinity();
     std::int64_t iteration_limit = std::numeric_limits<std::int64_t>::max();
     std::int64_t node_limit = std::numeric_limits<std::int64_t>::max();
-    double relative_gap = 1e-9;    ///< MIP: stop when (incumbent - bound) / |incumbent| <= this
-    double absolute_gap = 1e-9;    ///< MIP: stop when incumbent - bound <= this
+    double relative_gap = 1e-9;    ///< MIP: prune nodes within (incumbent - bound) / max(1, |incumbent|) of this
+    double absolute_gap = 1e-9;    ///< MIP: prune nodes within this of the incumbent
     const std::atomic<bool>* stop = nullptr; ///< raised by the caller to stop cleanly
 };
 

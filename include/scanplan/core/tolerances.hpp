@@ -11,6 +11,7 @@ struct tolerances {
     double zero = 1e-12;              ///< entries below this are dropped as numerical noise
     double integrality = 1e-6;        ///< distance to an integer accepted as integral
     double cut_violation = 1e-6;      ///< smallest violation for a cut to be added
+    double solution_check = 1e-6;     ///< row/bound violation (relative to 1 + |value|) a candidate solution may have
 };
 
 } // namespace scanplan

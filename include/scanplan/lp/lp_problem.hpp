@@ -140,7 +140,7 @@ struct lp_problem {
     }
 
     /// Appends a row; returns its index. Rebuilds the column storage: O(nnz).
-    /// Build large problems with add_rows or from triplets instead.
+    /// Build large problems column by column or with csc_matrix::from_triplets.
     int add_row(double lower, double upper, std::span<const int> cols = {}, std::span<const double> values = {},
                 std::string row_name = {}) {
         if (cols.size() != values.size()) throw invalid_argument("lp.add_row", "cols and values differ in length");

@@ -4,7 +4,6 @@
 
 #include "../core/error.hpp"
 #include "../core/limits.hpp"
-#include "../core/log.hpp"
 #include "../core/status.hpp"
 #include "../core/tolerances.hpp"
 #include "basis.hpp"
@@ -24,9 +23,8 @@
 namespace scanplan::lp {
 
 enum class simplex_algorithm {
-    automatic, ///< dual when the basis is dual feasible (after bound flips), else primal
-    primal,
-    dual,
+    automatic, ///< dual simplex when the basis is dual feasible (after bound flips), else primal
+    primal,    ///< primal simplex only (phase 1 and 2)
 };
 
 struct simplex_options {
@@ -36,11 +34,11 @@ struct simplex_options {
     bool scale = true;
     int refactor_interval = 100; ///< basis updates between fresh LU factorizations
     int stall_before_perturbation = 30; ///< degenerate primal steps in a row before costs are perturbed
-    logger log{};
+    unsigned seed = 20240611u;           ///< seed of the cost perturbation (same seed, same pivots)
 };
 
 struct simplex_statistics {
-    std::int64_t iterations = 0; ///< basis changes and bound flips of the last solve()
+    std::int64_t iterations = 0; ///< pivots and primal bound flips of the last solve()
     std::int64_t primal_iterations = 0;
     std::int64_t dual_iterations = 0;
     std::int64_t bound_flips = 0;
@@ -201,7 +199,8 @@ public:
         return map;
     }
 
-    /// Appends a column, nonbasic at the bound nearest zero.
+    /// Appends a column, nonbasic at its lower bound (its upper one when the
+    /// lower is infinite, zero when free).
     int add_column(double c, double lower, double upper, std::span<const int> rows = {},
                    std::span<const double> vals = {}) {
         if (rows.size() != vals.size()) throw invalid_argument("simplex.add_column", "rows and vals differ in length");
@@ -783,7 +782,7 @@ private:
 
     void perturb_costs() {
         perturbed_ = true;
-        std::mt19937 rng(20240611u + static_cast<unsigned>(stats_.iterations));
+        std::mt19937 rng(opt_.seed + static_cast<unsigned>(stats_.iterations));
         std::uniform_real_distribution<double> u(0.5, 1.0);
         for (int j = 0; j < n_; ++j) {
             const double mag = perturbation * (1.0 + std::abs(cost_[j])) * u(rng);

@@ -9,6 +9,7 @@
 #include "../lp/simplex.hpp"
 #include "cut_pool.hpp"
 #include "detail/gomory.hpp"
+#include "detail/node_queue.hpp"
 #include "options.hpp"
 #include "separator.hpp"
 
@@ -66,6 +67,8 @@ class branch_and_cut {
 public:
     explicit branch_and_cut(lp::lp_problem problem, mip_options options = {})
         : opt_(std::move(options)), prob_(std::move(problem)) {
+        opt_.lp.tol = opt_.tol; // one tolerance object for the whole solve
+        opt_.lp.seed = opt_.seed;
         prob_.validate();
         sense_ = prob_.sense == lp::objective_sense::maximize ? -1.0 : 1.0;
         if (sense_ < 0) { // work on a minimization internally
@@ -148,17 +151,12 @@ private:
         std::vector<bound_change> changes; ///< from the root to this node, in order
         std::shared_ptr<const lp::basis> warm;
         double bound = -lp::inf;
+        double estimate = -lp::inf; ///< bound plus pseudocost estimates of the remaining fractionality
         int depth = 0;
         int branch_col = -1; ///< for the pseudocost update
         int branch_dir = 0;  ///< 0 down, 1 up
         double branch_dist = 0.0;
         double parent_obj = 0.0;
-    };
-    struct node_order {
-        bool operator()(const node& a, const node& b) const {
-            if (a.bound != b.bound) return a.bound > b.bound;
-            return a.depth < b.depth; // deeper first among equal bounds
-        }
     };
     enum class outcome { pruned, branched, integral, stopped };
 
@@ -206,7 +204,7 @@ private:
 
     /// Full feasibility check of a candidate: bounds, integrality, rows, separators.
     bool feasible(const std::vector<double>& x, bool count_stats = true) {
-        const double ftol = 1e-6;
+        const double ftol = opt_.tol.solution_check;
         for (int j = 0; j < n_; ++j) {
             const double s = 1.0 + std::abs(x[j]);
             if (!std::isfinite(x[j]) || x[j] < prob_.col_lower[j] - ftol * s || x[j] > prob_.col_upper[j] + ftol * s)
@@ -247,7 +245,7 @@ private:
         else if (!feasible(x))
             return false;
         const double z = objective_of(x);
-        if (!incumbent_.empty() && z >= incumbent_value_ - 1e-9 * std::max(1.0, std::abs(z))) return false;
+        if (!incumbent_.empty() && z >= incumbent_value_ - opt_.lim.relative_gap * std::max(1.0, std::abs(z))) return false;
         incumbent_ = std::move(x);
         incumbent_value_ = z;
         ++stats_.incumbents;
@@ -351,9 +349,14 @@ private:
             const double threshold = lazy ? opt_.tol.primal_feasibility
                                           : opt_.tol.cut_violation * std::max(1.0, std::abs(c.activity(x)));
             const bool violated = c.violation(x) > threshold;
-            const int id = pool_.add(c, lazy);
-            if (id < 0 || !violated) continue;
+            int id = pool_.add(c, lazy);
+            if (id < 0) { // already pooled: re-enter it when it is out of the LP and violated
+                id = pool_.find(c);
+                if (id < 0 || pool_.entries()[id].lp_row >= 0) continue;
+            }
+            if (!violated) continue;
             auto& e = pool_.entries()[id];
+            e.lazy = e.lazy || lazy;
             e.lp_row = lp_->add_row(e.row.lower, e.row.upper, e.row.index, e.row.value);
             ++added;
             if (lazy)
@@ -369,7 +372,9 @@ private:
         int added = 0;
         for (auto& e : pool_.entries()) {
             if (e.lp_row >= 0) continue;
-            if (e.row.violation(x) > opt_.tol.cut_violation * std::max(1.0, std::abs(e.row.activity(x)))) {
+            const double threshold = e.lazy ? opt_.tol.primal_feasibility
+                                            : opt_.tol.cut_violation * std::max(1.0, std::abs(e.row.activity(x)));
+            if (e.row.violation(x) > threshold) {
                 e.lp_row = lp_->add_row(e.row.lower, e.row.upper, e.row.index, e.row.value);
                 ++added;
             }
@@ -669,7 +674,7 @@ private:
     /// never above the incumbent.
     void update_best_bound(double extra) {
         double b = extra;
-        if (!queue_.empty()) b = std::min(b, queue_.top().bound);
+        b = std::min(b, queue_.min_bound());
         if (has_plunge_) b = std::min(b, plunge_.bound);
         if (has_solution()) b = std::min(b, incumbent_value_);
         best_bound_ = b;
@@ -753,6 +758,17 @@ private:
             c->branch_col = j;
             c->parent_obj = z;
         }
+        // Estimates: z plus, for every fractional column, the cheaper pseudocost
+        // direction; the branched column takes its child's direction.
+        double base = 0.0;
+        for (int k = 0; k < n_; ++k) {
+            if (!is_int_[k] || is_integral_value(x_[k])) continue;
+            const double fk = x_[k] - std::floor(x_[k]);
+            base += std::min(pseudocost(k, 0) * fk, pseudocost(k, 1) * (1 - fk));
+        }
+        const double own = std::min(pseudocost(j, 0) * f, pseudocost(j, 1) * (1 - f));
+        down.estimate = z + base - own + pseudocost(j, 0) * f;
+        up.estimate = z + base - own + pseudocost(j, 1) * (1 - f);
         down.changes.push_back({j, cur_lo_[j], std::floor(x_[j])});
         down.branch_dir = 0;
         down.branch_dist = f;
@@ -779,7 +795,8 @@ private:
         for (int j = 0; j < n_; ++j) set_bounds(j, global_lo_[j], global_up_[j]);
         // Re-apply the pool (cuts and lazy rows from an earlier solve).
         for (auto& e : pool_.entries()) e.lp_row = -1;
-        queue_ = {};
+        queue_.clear();
+        selections_ = 0;
         has_plunge_ = false;
         unproven_ = false;
         lp_unbounded_ = false;
@@ -805,8 +822,11 @@ private:
                 has_plunge_ = false;
                 apply_bounds(nd.changes); // the LP holds the parent's basis already
             } else {
-                nd = queue_.top();
-                queue_.pop();
+                // Best estimate until there is an incumbent and then now and
+                // again (to find better ones); best bound otherwise (to prove).
+                const bool by_estimate = !has_solution() || (opt_.best_estimate_interval > 0 &&
+                                                             ++selections_ % opt_.best_estimate_interval == 0);
+                nd = by_estimate ? queue_.pop_best_estimate() : queue_.pop_best_bound();
                 apply_bounds(nd.changes);
                 if (nd.warm) lp_->set_basis(extend(*nd.warm));
             }
@@ -853,7 +873,8 @@ private:
     std::vector<heuristic> heuristics_;
     cut_pool pool_;
 
-    std::priority_queue<node, std::vector<node>, node_order> queue_;
+    detail::node_queue<node> queue_;
+    std::int64_t selections_ = 0;
     node plunge_;
     bool has_plunge_ = false;
 

@@ -1,11 +1,11 @@
 // The cut pool: every cut and lazy constraint found so far, deduplicated by
-// fingerprint, with an age counting the rounds it has been slack.
+// fingerprint, each knowing whether (and where) it is in the LP.
 #pragma once
 
 #include "cut.hpp"
 
 #include <cstdint>
-#include <unordered_set>
+#include <unordered_map>
 #include <vector>
 
 namespace scanplan::mip {
@@ -14,7 +14,6 @@ class cut_pool {
 public:
     struct entry {
         cut row;
-        int age = 0;     ///< consecutive LP solves in which the row was slack
         int lp_row = -1; ///< its row in the LP, -1 when not in the LP
         bool lazy = false; ///< from enforce(): part of the model, never aged out
     };
@@ -22,12 +21,18 @@ public:
     /// Adds a normalized cut; returns its pool index, or -1 for a duplicate.
     int add(cut c, bool lazy) {
         const std::uint64_t fp = c.fingerprint();
-        if (!seen_.insert(fp).second) {
+        if (!seen_.emplace(fp, static_cast<int>(entries_.size())).second) {
             ++duplicates_;
             return -1;
         }
-        entries_.push_back({std::move(c), 0, -1, lazy});
+        entries_.push_back({std::move(c), -1, lazy});
         return static_cast<int>(entries_.size()) - 1;
+    }
+
+    /// Pool index of a cut with the same fingerprint, or -1.
+    int find(const cut& c) const {
+        auto it = seen_.find(c.fingerprint());
+        return it == seen_.end() ? -1 : it->second;
     }
 
     std::vector<entry>& entries() { return entries_; }
@@ -37,7 +42,7 @@ public:
 
 private:
     std::vector<entry> entries_;
-    std::unordered_set<std::uint64_t> seen_;
+    std::unordered_map<std::uint64_t, int> seen_;
     std::int64_t duplicates_ = 0;
 };
 

@@ -13,11 +13,11 @@ namespace scanplan::mip {
 
 struct mip_options {
     tolerances tol{};
-    limits lim{};                    ///< time, nodes, gap, stop flag
+    limits lim{};                    ///< time, nodes, gap, stop flag (iteration_limit is not used)
     logger log{};
     double log_interval_s = 5.0;     ///< seconds between progress lines (also one per incumbent)
-    std::uint64_t seed = 0;          ///< all randomness derives from it: same seed, same search
-    lp::simplex_options lp{};        ///< options of the node LPs (limits are managed by the driver)
+    unsigned seed = 20240611u;       ///< seed of the LP cost perturbation; the search has no other randomness
+    lp::simplex_options lp{};        ///< node LP options (tolerances, seed and limits are set by the driver)
 
     int root_cut_rounds = 40;        ///< separation rounds at the root
     int node_cut_rounds = 3;         ///< separation rounds at other nodes (user separators)
@@ -26,6 +26,7 @@ struct mip_options {
     bool gomory_cuts = true;         ///< Gomory mixed-integer cuts at the root
     int gomory_per_round = 50;       ///< at most this many Gomory cuts per round
 
+    int best_estimate_interval = 0; ///< with an incumbent, every k-th node by best estimate (0: only before the first)
     int reliability = 4;             ///< pseudocost observations that make a variable reliable
     int strong_candidates = 8;       ///< unreliable candidates evaluated by strong branching
     int strong_iterations = 60;      ///< dual simplex iterations per strong-branching child

@@ -15,11 +15,11 @@ namespace scanplan {
 
 using lp::objective_sense;
 
-/// One objective of a model. With several objectives the MIP layer optimizes
-/// them lexicographically, by decreasing priority (as Gurobi's ObjNPriority):
-/// once an objective is optimal at value z*, the lower-priority ones may only
-/// use solutions within max(abs_tol, rel_tol * |z*|) of z*. A tolerance of 0
-/// allows no degradation beyond the solver's feasibility tolerance.
+/// One objective of a model. With several objectives solve() (model/solve.hpp)
+/// optimizes them lexicographically, by decreasing priority (as Gurobi's
+/// ObjNPriority): once an objective is optimal at value z*, the lower-priority
+/// ones may only use solutions within min(abs_tol, rel_tol * |z*|) of z*,
+/// counting only the tolerances set above 0; with none set, exactly z*.
 struct objective {
     linear_expr expr;
     objective_sense sense = objective_sense::minimize;

@@ -39,11 +39,6 @@ solution solve_level(const model& m, const lp::lp_problem& p, const mip::mip_opt
     return solution(m.id(), t, std::nan(""), {});
 }
 
-/// Value of an objective (constant included) at a point of the model's variables.
-inline double last_values_objective(const objective& o, const std::vector<double>& x) {
-    return o.expr.evaluate(x);
-}
-
 } // namespace detail
 
 /// Solves m. With several objectives, the most important level is solved
@@ -60,19 +55,18 @@ solution solve(const model& m, const mip::mip_options& opt = {}, Separators&... 
         const lp::lp_problem p = m.lower();
         return detail::solve_level(m, p, opt, {}, seps...);
     }
-    std::vector<objective> fixed; // earlier levels, to bound
+    std::vector<std::pair<objective, double>> fixed; // earlier levels with their optimum z*
     std::vector<double> start;
     solution last;
     for (const objective& level : levels) {
         lp::lp_problem p = m.lower(level);
-        for (const objective& prev : fixed) { // earlier objective within its tolerance of z*
+        for (const auto& [prev, z] : fixed) { // earlier objective within its tolerance of its own z*
             std::vector<int> cols;
             std::vector<double> vals;
             for (const auto& term : prev.expr.terms()) {
                 cols.push_back(term.v.index());
                 vals.push_back(term.coef);
             }
-            const double z = detail::last_values_objective(prev, start);
             // The tighter of the tolerances that are set (> 0); exact when none is.
             double tol = lp::inf;
             if (prev.abs_tol > 0) tol = std::min(tol, prev.abs_tol);
@@ -87,7 +81,7 @@ solution solve(const model& m, const mip::mip_options& opt = {}, Separators&... 
         last = detail::solve_level(m, p, opt, start, seps...);
         if (last.status() != termination::optimal) return last;
         start.assign(last.values().begin(), last.values().end());
-        fixed.push_back(level);
+        fixed.emplace_back(level, level.expr.evaluate(start));
     }
     return last;
 }
