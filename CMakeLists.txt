@@ -45,7 +45,8 @@ scanplan_add_layer(mip DEPENDS scanplan_lp)
 scanplan_add_layer(model DEPENDS scanplan_mip)
 scanplan_add_layer(io DEPENDS scanplan_model ZLIB::ZLIB)
 scanplan_add_layer(graph DEPENDS scanplan_model Boost::headers)
-scanplan_add_layer(scanplan DEPENDS scanplan_io scanplan_graph)
+include(cmake/scanplan_geometry.cmake) # scanplan::geometry: CGAL, the scene reader
+scanplan_add_layer(scanplan DEPENDS scanplan_io scanplan_graph scanplan_geometry)
 
 # --- install and find_package(scanplan) -------------------------------------
 include(CMakePackageConfigHelpers)
@@ -78,5 +79,3 @@ endif()
 if(SCANPLAN_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
-include(cmake/scanplan_geometry.cmake OPTIONAL)
-include(cmake/scanplan_geometry_tests.cmake OPTIONAL)

@@ -2,5 +2,5 @@
 find_package(nlohmann_json 3 REQUIRED)
 add_executable(scanplan_cli main.cpp)
 set_target_properties(scanplan_cli PROPERTIES OUTPUT_NAME scanplan RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
-target_link_libraries(scanplan_cli PRIVATE scanplan::scanplan nlohmann_json::nlohmann_json scanplan_warnings)
+target_link_libraries(scanplan_cli PRIVATE scanplan::scanplan scanplan::geometry nlohmann_json::nlohmann_json scanplan_warnings)
 install(TARGETS scanplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,6 +1,7 @@
-// The scanplan program: subcommands over the library (solve MPS models, tsp;
-// inspect and plan as their layers land). Errors go to stderr with exit code 2.
+// The scanplan program: subcommands over the library (solve MPS models, tsp,
+// inspect scenes; plan when the scan layer lands). Errors go to stderr with exit code 2.
 #include "exit_codes.hpp"
+#include "inspect_command.hpp"
 #include "solve_command.hpp"
 #include "tsp_command.hpp"
 
@@ -31,7 +32,7 @@ extern "C" void on_interrupt(int) {
 std::string printable(const std::string& text) {
     std::string out;
     for (unsigned char c : text) {
-        if (c >= 0x20 && c < 0x7f) {
+        if ((c >= 0x20 && c < 0x7f) || c == '\n') {
             out += static_cast<char>(c);
         } else {
             char buf[8];
@@ -47,6 +48,7 @@ constexpr const char* usage =
     "commands:\n"
     "  solve FILE.mps[.gz]   solve an LP or MIP (see scanplan solve --help)\n"
     "  tsp FILE.tsp          solve a TSPLIB instance exactly (see scanplan tsp --help)\n"
+    "  inspect SCENE.geojson scene geometry: candidates, coverage, overlaps (see scanplan inspect --help)\n"
     "  version               print the version\n";
 
 } // namespace
@@ -62,6 +64,7 @@ int main(int argc, char** argv) {
     try {
         if (command == "solve") return scanplan::cli::solve_command(argc, argv, stop_requested);
         if (command == "tsp") return scanplan::cli::tsp_command(argc, argv, stop_requested);
+        if (command == "inspect") return scanplan::cli::inspect_command(argc, argv, stop_requested);
         if (command == "version") {
             std::cout << "scanplan 0.1.0\n";
             return scanplan::cli::exit_ok;

@@ -2,7 +2,7 @@
 # Installs the Debian packages scanplan needs to build and test (only those
 # missing), so a fresh Debian 12 machine needs nothing else.
 set -euo pipefail
-packages=(cmake g++ make libeigen3-dev zlib1g-dev doctest-dev nlohmann-json3-dev libboost-graph-dev)
+packages=(cmake g++ make libeigen3-dev zlib1g-dev doctest-dev nlohmann-json3-dev libboost-dev libboost-graph-dev libcgal-dev libgmp-dev libmpfr-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

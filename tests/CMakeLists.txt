@@ -1,6 +1,7 @@
-# One test executable for the whole library (lean builds on 2 cores); test
-# files mirror include/scanplan/. Suites named "long" are labelled long and
-# are not run by .ci/run.
+# Two test executables (lean builds on 2 cores): scanplan_tests for every
+# layer without CGAL (tests/**/*.test.cpp, mirroring include/scanplan/) and
+# scanplan_geometry_tests for the CGAL-heavy geometry (tests/geometry/*.geo.cpp).
+# Suites named "long" are labelled long and are not run by .ci/run.
 find_package(doctest REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 include(doctest)
@@ -15,3 +16,5 @@ if(TARGET scanplan_cli)
   add_dependencies(scanplan_tests scanplan_cli)
 endif()
 doctest_discover_tests(scanplan_tests ADD_LABELS 1)
+
+add_subdirectory(geometry)

@@ -1,0 +1,2 @@
+# Benchmarks (built with -DSCANPLAN_BUILD_BENCH=ON).
+add_subdirectory(geometry)

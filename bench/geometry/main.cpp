@@ -1,0 +1,44 @@
+// bench/geometry: seconds per scene and per stage of the geometry pipeline
+// (polygon, candidates, visibility, segments, overlaps, routing) on the shipped scenes.
+#include <scanplan/geometry.hpp>
+#include <scanplan/io/scene.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+int main(int argc, char** argv) {
+    std::vector<std::string> files;
+    unsigned threads = 0;
+    for (int k = 1; k < argc; ++k) {
+        if (std::strcmp(argv[k], "--threads") == 0 && k + 1 < argc) threads = static_cast<unsigned>(std::stoul(argv[++k]));
+        else files.emplace_back(argv[k]);
+    }
+    if (files.empty()) {
+        for (const auto& e : std::filesystem::directory_iterator(SCANPLAN_SCENES))
+            if (e.path().extension() == ".geojson") files.push_back(e.path().string());
+        std::sort(files.begin(), files.end());
+    }
+    std::printf("%-16s %6s %7s %8s %8s %8s %8s %8s %8s %8s\n", "scene", "cands", "segms", "polygon", "grid", "visib",
+                "segments", "overlaps", "routing", "total");
+    for (const auto& f : files) {
+        try {
+            const auto s = scanplan::io::read_scene(f);
+            scanplan::geometry::geometry_options opt;
+            opt.threads = threads;
+            const auto g = scanplan::geometry::compute_scene_geometry(s.description, opt);
+            const auto& t = g.seconds;
+            std::printf("%-16s %6zu %7zu %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f\n",
+                        std::filesystem::path(f).stem().string().c_str(), g.candidates.size(), g.segments.size(), t.polygon,
+                        t.candidates, t.visibility, t.segments, t.overlaps + t.registrability, t.routing, t.total);
+            std::fflush(stdout);
+        } catch (const std::exception& e) {
+            std::printf("%-16s error: %s\n", f.c_str(), e.what());
+            return 1;
+        }
+    }
+    return 0;
+}

@@ -1,0 +1,212 @@
+// `scanplan inspect SCENE`: reads a scene, computes its geometry (candidates,
+// coverage segments, overlaps, registrability, routes) and reports it as text, JSON or SVG.
+#pragma once
+
+#include "args.hpp"
+#include "exit_codes.hpp"
+
+#include <scanplan/geometry.hpp>
+#include <scanplan/io/scene.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+namespace scanplan::cli {
+
+inline constexpr const char* inspect_usage =
+    "usage: scanplan inspect SCENE.geojson [flags] [--json] [--svg FILE]\n"
+    "  Computes the scene geometry: candidates, coverage segments, uncoverable walls,\n"
+    "  overlaps, the registrability graph and geodesic routes.\n"
+    "  --grid-size G --min-range D --max-range D --max-incidence DEG --min-wall-overlap L\n"
+    "  --min-floor-overlap A --clearance C --redundancy K --tour closed|open --observe-floor\n"
+    "                  override the scene's parameters\n"
+    "  --threads N     visibility threads (default: all)\n"
+    "  --no-routes     skip the geodesic distance matrix\n"
+    "  --json          print one JSON object instead of the summary\n"
+    "  --svg FILE      draw P, obstacles, restricted areas, candidates and the walls\n"
+    "                  coloured by how many candidates observe them (uncoverable in red)\n";
+
+namespace detail {
+
+/// Applies the parameter flags over the scene's parameters.
+inline void apply_parameter_flags(const args& a, geometry::scene_parameters& p) {
+    p.grid_size = a.number("--grid-size", p.grid_size);
+    p.min_range = a.number("--min-range", p.min_range);
+    p.max_range = a.number("--max-range", p.max_range);
+    p.max_incidence_deg = a.number("--max-incidence", p.max_incidence_deg);
+    p.min_wall_overlap = a.number("--min-wall-overlap", p.min_wall_overlap);
+    p.min_floor_overlap = a.number("--min-floor-overlap", p.min_floor_overlap);
+    p.clearance = a.number("--clearance", p.clearance);
+    if (a.has("--redundancy")) {
+        const double k = a.number("--redundancy", 1);
+        if (k != std::floor(k)) throw args::usage("flag --redundancy expects an integer");
+        p.redundancy = static_cast<int>(k);
+    }
+    if (auto t = a.get("--tour")) p.tour = *t;
+    if (a.has("--observe-floor")) p.observe_floor = true;
+    if (auto why = geometry::check(p); !why.empty()) throw args::usage("bad parameter: " + why);
+}
+
+inline nlohmann::json parameters_json(const geometry::scene_parameters& p) {
+    return {{"grid_size", p.grid_size}, {"min_range", p.min_range}, {"max_range", p.max_range},
+            {"max_incidence_deg", p.max_incidence_deg}, {"min_wall_overlap", p.min_wall_overlap},
+            {"min_floor_overlap", p.min_floor_overlap}, {"clearance", p.clearance}, {"redundancy", p.redundancy},
+            {"tour", p.tour}, {"observe_floor", p.observe_floor}};
+}
+
+/// The SVG drawing of an inspected scene (local metric frame, y up).
+inline std::string scene_svg(const geometry::scene_geometry& g) {
+    double minx = 0, miny = 0, maxx = 1, maxy = 1;
+    bool first = true;
+    auto grow = [&](geometry::point p) {
+        if (first) minx = maxx = p.x, miny = maxy = p.y, first = false;
+        minx = std::min(minx, p.x), maxx = std::max(maxx, p.x), miny = std::min(miny, p.y), maxy = std::max(maxy, p.y);
+    };
+    for (const auto& p : g.region.outer) grow(p);
+    for (const auto& d : g.dropped)
+        for (const auto& p : d.outer) grow(p);
+    const double w = maxx - minx, h = maxy - miny, margin = 0.02 * std::max(w, h);
+    const double size = std::max(w, h) + 2 * margin;
+    const double stroke = size / 400;
+    std::ostringstream s;
+    s.precision(10);
+    auto X = [&](double x) { return x - minx + margin; };
+    auto Y = [&](double y) { return maxy - y + margin; };
+    auto ring_path = [&](const geometry::ring& r) {
+        std::ostringstream o;
+        o.precision(10);
+        for (std::size_t k = 0; k < r.size(); ++k) o << (k ? " L" : "M") << X(r[k].x) << ' ' << Y(r[k].y);
+        o << " Z ";
+        return o.str();
+    };
+    auto poly_path = [&](const geometry::polygon& p) {
+        std::string d = ring_path(p.outer);
+        for (const auto& hole : p.holes) d += ring_path(hole);
+        return d;
+    };
+    s << "<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " << w + 2 * margin << ' ' << h + 2 * margin
+      << "\" width=\"1000\" height=\"" << 1000 * (h + 2 * margin) / (w + 2 * margin) << "\">\n";
+    s << "<rect x=\"0\" y=\"0\" width=\"" << w + 2 * margin << "\" height=\"" << h + 2 * margin << "\" fill=\"#555\"/>\n";
+    s << "<g id=\"P\"><path d=\"" << poly_path(g.region) << "\" fill=\"#f4f4f4\" fill-rule=\"evenodd\"/></g>\n";
+    s << "<g id=\"dropped\">";
+    for (const auto& d : g.dropped) s << "<path d=\"" << poly_path(d) << "\" fill=\"#ccc\" fill-rule=\"evenodd\"/>";
+    s << "</g>\n<g id=\"restricted\">";
+    for (const auto& r : g.restricted) s << "<path d=\"" << poly_path(r) << "\" fill=\"#f0a040\" fill-opacity=\"0.5\" fill-rule=\"evenodd\"/>";
+    s << "</g>\n";
+    std::size_t most = 1;
+    for (const auto& seg : g.segments) most = std::max(most, seg.observers.size());
+    auto colour = [&](std::size_t k) {
+        const double f = most > 1 ? std::log(static_cast<double>(k)) / std::log(static_cast<double>(most)) : 1.0;
+        const int hue = static_cast<int>(50 + 170 * f); // yellow (1 observer) .. blue (most)
+        return "hsl(" + std::to_string(hue) + ",80%,40%)";
+    };
+    s << "<g id=\"walls\" stroke-linecap=\"round\">";
+    for (const auto& wl : g.walls)
+        if (!wl.observe)
+            s << "<line x1=\"" << X(wl.a.x) << "\" y1=\"" << Y(wl.a.y) << "\" x2=\"" << X(wl.b.x) << "\" y2=\"" << Y(wl.b.y)
+              << "\" stroke=\"#999\" stroke-width=\"" << stroke << "\"/>";
+    for (const auto& seg : g.segments)
+        s << "<line x1=\"" << X(seg.a.x) << "\" y1=\"" << Y(seg.a.y) << "\" x2=\"" << X(seg.b.x) << "\" y2=\"" << Y(seg.b.y)
+          << "\" stroke=\"" << colour(seg.observers.size()) << "\" stroke-width=\"" << 2 * stroke << "\"><title>"
+          << seg.observers.size() << " candidates</title></line>";
+    for (const auto& seg : g.uncoverable)
+        s << "<line x1=\"" << X(seg.a.x) << "\" y1=\"" << Y(seg.a.y) << "\" x2=\"" << X(seg.b.x) << "\" y2=\"" << Y(seg.b.y)
+          << "\" stroke=\"#e00\" stroke-width=\"" << 3 * stroke << "\"><title>uncoverable</title></line>";
+    for (const auto& [a, b] : g.dropped_walls)
+        s << "<line x1=\"" << X(a.x) << "\" y1=\"" << Y(a.y) << "\" x2=\"" << X(b.x) << "\" y2=\"" << Y(b.y)
+          << "\" stroke=\"#e00\" stroke-width=\"" << 3 * stroke << "\"><title>uncoverable (dropped piece)</title></line>";
+    s << "</g>\n<g id=\"candidates\" fill=\"#1f5fbf\">";
+    for (const auto& c : g.candidates) s << "<circle cx=\"" << X(c.x) << "\" cy=\"" << Y(c.y) << "\" r=\"" << 1.2 * stroke << "\"/>";
+    s << "</g>\n<g id=\"fixed\" fill=\"#0a0\">";
+    for (int f : g.fixed) s << "<circle cx=\"" << X(g.candidates[f].x) << "\" cy=\"" << Y(g.candidates[f].y) << "\" r=\"" << 3 * stroke << "\"/>";
+    s << "</g>\n</svg>\n";
+    return s.str();
+}
+
+} // namespace detail
+
+inline int inspect_command(int argc, char** argv, const std::atomic<bool>& stop) {
+    args a(argc, argv, 2,
+           {"--grid-size", "--min-range", "--max-range", "--max-incidence", "--min-wall-overlap", "--min-floor-overlap",
+            "--clearance", "--redundancy", "--tour", "--svg", "--threads"},
+           {"--json", "--observe-floor", "--no-routes", "--help"});
+    if (a.has("--help")) {
+        std::cout << inspect_usage;
+        return exit_ok;
+    }
+    if (a.positional().size() != 1) throw args::usage(std::string("inspect needs exactly one scene file\n") + inspect_usage);
+    io::scene scene = io::read_scene(a.positional()[0]);
+    detail::apply_parameter_flags(a, scene.description.parameters);
+    geometry::geometry_options opt;
+    opt.threads = static_cast<unsigned>(a.number("--threads", 0));
+    opt.routes = !a.has("--no-routes");
+    opt.stop = &stop;
+    const geometry::scene_geometry g = geometry::compute_scene_geometry(scene.description, opt);
+    if (g.interrupted) {
+        std::cerr << "scanplan: inspect interrupted\n";
+        return exit_stopped;
+    }
+    std::vector<std::string> warnings = scene.warnings;
+    warnings.insert(warnings.end(), g.warnings.begin(), g.warnings.end());
+    if (auto svg = a.get("--svg")) {
+        std::ofstream out(*svg);
+        if (!out) throw io_error("cli.svg", *svg, "cannot write the SVG file");
+        out << detail::scene_svg(g);
+    }
+    std::size_t unreachable = 0;
+    for (double d : g.routes.distance) unreachable += !(d < geometry::geodesic_routes::unreachable);
+    if (a.has("--json")) {
+        nlohmann::json j;
+        j["scene"] = scene.name;
+        j["file"] = scene.file;
+        j["geographic"] = scene.frame.geographic;
+        j["candidates"] = g.candidates.size();
+        j["fixed"] = g.fixed;
+        j["walls"] = g.walls.size();
+        j["wall_length"] = g.wall_length;
+        j["coverable_length"] = g.coverable_length;
+        j["uncoverable_length"] = g.uncoverable_length;
+        j["segments"] = g.segments.size();
+        j["uncoverable_parts"] = g.uncoverable.size() + g.dropped_walls.size();
+        j["pairs"] = g.overlaps.size();
+        j["registrability_edges"] = g.registrability.size();
+        j["floor_faces"] = g.floor_faces.size();
+        j["routing_corners"] = g.routes.corners.size();
+        j["unreachable_pairs"] = opt.routes ? nlohmann::json(unreachable) : nlohmann::json(nullptr);
+        j["area"] = geometry::area(g.region);
+        j["dropped_pieces"] = g.dropped.size();
+        j["warnings"] = warnings;
+        j["parameters"] = detail::parameters_json(g.parameters);
+        j["seconds"] = {{"polygon", g.seconds.polygon}, {"candidates", g.seconds.candidates},
+                        {"visibility", g.seconds.visibility}, {"segments", g.seconds.segments},
+                        {"overlaps", g.seconds.overlaps}, {"registrability", g.seconds.registrability},
+                        {"floor", g.seconds.floor}, {"routing", g.seconds.routing}, {"total", g.seconds.total}};
+        std::cout << j.dump() << "\n";
+    } else {
+        for (const auto& w : warnings) std::fprintf(stderr, "scanplan: warning: %s\n", w.c_str());
+        std::printf("scene          %s (%s)\n", scene.name.c_str(), scene.file.c_str());
+        std::printf("P              %.2f m^2, %zu holes, %zu walls%s\n", geometry::area(g.region), g.region.holes.size(),
+                    g.walls.size(), g.dropped.empty() ? "" : (", " + std::to_string(g.dropped.size()) + " pieces dropped").c_str());
+        std::printf("candidates     %zu (%zu fixed)\n", g.candidates.size(), g.fixed.size());
+        std::printf("walls          %.2f m to observe: %.2f m coverable, %.2f m uncoverable\n", g.wall_length,
+                    g.coverable_length, g.uncoverable_length);
+        std::printf("segments       %zu coverage segments, %zu uncoverable parts\n", g.segments.size(),
+                    g.uncoverable.size() + g.dropped_walls.size());
+        std::printf("registrability %zu edges among %zu pairs within 2 max_range\n", g.registrability.size(), g.overlaps.size());
+        if (g.parameters.observe_floor) std::printf("floor faces    %zu\n", g.floor_faces.size());
+        if (opt.routes) std::printf("routing        %zu corner nodes, %zu unreachable ordered pairs\n", g.routes.corners.size(), unreachable);
+        std::printf("time           %.2f s (visibility %.2f, segments %.2f, overlaps %.2f, routing %.2f)\n", g.seconds.total,
+                    g.seconds.visibility, g.seconds.segments, g.seconds.overlaps, g.seconds.routing);
+    }
+    return exit_ok;
+}
+
+} // namespace scanplan::cli
