@@ -46,7 +46,9 @@ scanplan_add_layer(model DEPENDS scanplan_mip)
 scanplan_add_layer(io DEPENDS scanplan_model ZLIB::ZLIB)
 scanplan_add_layer(graph DEPENDS scanplan_model Boost::headers)
 include(cmake/scanplan_geometry.cmake) # scanplan::geometry: CGAL, the scene reader
-scanplan_add_layer(scanplan DEPENDS scanplan_io scanplan_graph scanplan_geometry)
+# scan/ plans over geometry::scene_geometry, which is plain data (no CGAL needed).
+scanplan_add_layer(scan DEPENDS scanplan_graph)
+scanplan_add_layer(scanplan DEPENDS scanplan_io scanplan_graph scanplan_geometry scanplan_scan)
 
 # --- install and find_package(scanplan) -------------------------------------
 include(CMakePackageConfigHelpers)

@@ -1,0 +1,6 @@
+// Umbrella header of the scan layer: plans as plain data and the planners
+// over a scene's geometry (TwoStep so far).
+#pragma once
+
+#include "scan/plan.hpp"
+#include "scan/planner.hpp"

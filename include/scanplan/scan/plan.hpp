@@ -1,0 +1,36 @@
+// A survey plan as plain data: standpoints in route order, the registration
+// network, the route length and the proof status; what planners return and writers print.
+#pragma once
+
+#include "../core/status.hpp"
+
+#include <string>
+#include <vector>
+
+namespace scanplan::scan {
+
+/// One edge of the chosen registration network (candidate ids a < b).
+struct registration_link {
+    int a = 0, b = 0;
+    double wall_overlap = 0.0;  ///< L_ab [m]
+    double floor_overlap = 0.0; ///< A_ab [m^2]
+};
+
+struct plan {
+    std::string method;                        ///< "twostep", "onestep", ...
+    termination status = termination::not_solved;
+    std::vector<int> standpoints;              ///< candidate ids in route order
+    std::vector<registration_link> registration;
+    double tour_length = 0.0;                  ///< geodesic length of the route [m]
+    bool closed_tour = true;                   ///< back to the first standpoint
+    bool optimal = false;                      ///< every objective level proven optimal
+    double gap = 0.0;                          ///< relative gap of the last level solved
+    double bound_standpoints = 0.0;            ///< proven lower bound on the number of standpoints
+    double bound_tour_length = 0.0;            ///< proven lower bound on the tour (for these standpoints)
+    int redundancy = 1;                        ///< 1 connected, 2 after-pruning-2-edge-connected
+    long long nodes = 0;                       ///< branch-and-cut nodes over all levels
+    double time_s = 0.0;
+    std::string reason;                        ///< why there is no plan (infeasible), in words
+};
+
+} // namespace scanplan::scan
