@@ -4,3 +4,5 @@ add_executable(scanplan_cli main.cpp)
 set_target_properties(scanplan_cli PROPERTIES OUTPUT_NAME scanplan RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 target_link_libraries(scanplan_cli PRIVATE scanplan::scanplan scanplan::geometry nlohmann_json::nlohmann_json scanplan_warnings)
 install(TARGETS scanplan_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The scene `scanplan plan` uses when given none (the README's first command).
+target_compile_definitions(scanplan_cli PRIVATE SCANPLAN_DEFAULT_SCENE="${PROJECT_SOURCE_DIR}/examples/scenes/small_office.geojson")

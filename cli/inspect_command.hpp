@@ -4,6 +4,7 @@
 
 #include "args.hpp"
 #include "exit_codes.hpp"
+#include "scene_flags.hpp"
 
 #include <scanplan/geometry.hpp>
 #include <scanplan/io/scene.hpp>
@@ -21,46 +22,18 @@
 
 namespace scanplan::cli {
 
-inline constexpr const char* inspect_usage =
+inline const std::string inspect_usage = std::string(
     "usage: scanplan inspect SCENE.geojson [flags] [--json] [--svg FILE]\n"
     "  Computes the scene geometry: candidates, coverage segments, uncoverable walls,\n"
     "  overlaps, the registrability graph and geodesic routes.\n"
-    "  --grid-size G --min-range D --max-range D --max-incidence DEG --min-wall-overlap L\n"
-    "  --min-floor-overlap A --clearance C --redundancy K --tour closed|open --observe-floor\n"
-    "                  override the scene's parameters\n"
+    ) + detail::parameter_flags_usage + std::string(
     "  --threads N     visibility threads (default: all)\n"
     "  --no-routes     skip the geodesic distance matrix\n"
     "  --json          print one JSON object instead of the summary\n"
     "  --svg FILE      draw P, obstacles, restricted areas, candidates and the walls\n"
-    "                  coloured by how many candidates observe them (uncoverable in red)\n";
+    "                  coloured by how many candidates observe them (uncoverable in red)\n");
 
 namespace detail {
-
-/// Applies the parameter flags over the scene's parameters.
-inline void apply_parameter_flags(const args& a, geometry::scene_parameters& p) {
-    p.grid_size = a.number("--grid-size", p.grid_size);
-    p.min_range = a.number("--min-range", p.min_range);
-    p.max_range = a.number("--max-range", p.max_range);
-    p.max_incidence_deg = a.number("--max-incidence", p.max_incidence_deg);
-    p.min_wall_overlap = a.number("--min-wall-overlap", p.min_wall_overlap);
-    p.min_floor_overlap = a.number("--min-floor-overlap", p.min_floor_overlap);
-    p.clearance = a.number("--clearance", p.clearance);
-    if (a.has("--redundancy")) {
-        const double k = a.number("--redundancy", 1);
-        if (k != std::floor(k)) throw args::usage("flag --redundancy expects an integer");
-        p.redundancy = static_cast<int>(k);
-    }
-    if (auto t = a.get("--tour")) p.tour = *t;
-    if (a.has("--observe-floor")) p.observe_floor = true;
-    if (auto why = geometry::check(p); !why.empty()) throw args::usage("bad parameter: " + why);
-}
-
-inline nlohmann::json parameters_json(const geometry::scene_parameters& p) {
-    return {{"grid_size", p.grid_size}, {"min_range", p.min_range}, {"max_range", p.max_range},
-            {"max_incidence_deg", p.max_incidence_deg}, {"min_wall_overlap", p.min_wall_overlap},
-            {"min_floor_overlap", p.min_floor_overlap}, {"clearance", p.clearance}, {"redundancy", p.redundancy},
-            {"tour", p.tour}, {"observe_floor", p.observe_floor}};
-}
 
 /// The SVG drawing of an inspected scene (local metric frame, y up).
 inline std::string scene_svg(const geometry::scene_geometry& g) {
@@ -134,10 +107,8 @@ inline std::string scene_svg(const geometry::scene_geometry& g) {
 } // namespace detail
 
 inline int inspect_command(int argc, char** argv, const std::atomic<bool>& stop) {
-    args a(argc, argv, 2,
-           {"--grid-size", "--min-range", "--max-range", "--max-incidence", "--min-wall-overlap", "--min-floor-overlap",
-            "--clearance", "--redundancy", "--tour", "--svg", "--threads"},
-           {"--json", "--observe-floor", "--no-routes", "--help"});
+    args a(argc, argv, 2, detail::with(detail::parameter_flags(), {"--svg", "--threads"}),
+           detail::with(detail::parameter_switches(), {"--json", "--no-routes", "--help"}));
     if (a.has("--help")) {
         std::cout << inspect_usage;
         return exit_ok;

@@ -1,7 +1,8 @@
-// The scanplan program: subcommands over the library (solve MPS models, tsp,
-// inspect scenes; plan when the scan layer lands). Errors go to stderr with exit code 2.
+// The scanplan program: subcommands over the library: solve MPS models, tsp,
+// inspect scenes, plan surveys. Errors go to stderr with exit code 2.
 #include "exit_codes.hpp"
 #include "inspect_command.hpp"
+#include "plan_command.hpp"
 #include "solve_command.hpp"
 #include "tsp_command.hpp"
 
@@ -49,6 +50,7 @@ constexpr const char* usage =
     "  solve FILE.mps[.gz]   solve an LP or MIP (see scanplan solve --help)\n"
     "  tsp FILE.tsp          solve a TSPLIB instance exactly (see scanplan tsp --help)\n"
     "  inspect SCENE.geojson scene geometry: candidates, coverage, overlaps (see scanplan inspect --help)\n"
+    "  plan [SCENE.geojson]  plan a survey: standpoints, registration network, route (see scanplan plan --help)\n"
     "  version               print the version\n";
 
 } // namespace
@@ -65,6 +67,7 @@ int main(int argc, char** argv) {
         if (command == "solve") return scanplan::cli::solve_command(argc, argv, stop_requested);
         if (command == "tsp") return scanplan::cli::tsp_command(argc, argv, stop_requested);
         if (command == "inspect") return scanplan::cli::inspect_command(argc, argv, stop_requested);
+        if (command == "plan") return scanplan::cli::plan_command(argc, argv, stop_requested);
         if (command == "version") {
             std::cout << "scanplan 0.1.0\n";
             return scanplan::cli::exit_ok;

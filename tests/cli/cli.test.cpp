@@ -139,3 +139,41 @@ TEST_CASE("bad TSPLIB input: exit code 2 with the line") {
     CHECK(r.out.find("scanplan_cli_bad.tsp:7") != std::string::npos);
 }
 #endif
+
+#ifdef SCANPLAN_CLI
+TEST_CASE("scanplan plan on the bundled scene writes a plan file of the spec") {
+    const std::string out = "/tmp/scanplan_cli_plan.geojson";
+    std::remove(out.c_str());
+    const auto r = run_stdout("plan --json --quiet -o " + out);
+    REQUIRE(r.exit_code == 0);
+    const auto summary = nlohmann::json::parse(r.out);
+    CHECK(summary["method"] == "twostep");
+    CHECK(summary["optimal"] == true);
+    CHECK(summary["standpoints"].get<int>() >= 1);
+    FILE* f = std::fopen(out.c_str(), "r");
+    REQUIRE(f != nullptr);
+    std::string text;
+    std::array<char, 4096> buf{};
+    while (std::fgets(buf.data(), buf.size(), f)) text += buf.data();
+    std::fclose(f);
+    const auto plan = nlohmann::json::parse(text);
+    CHECK(plan["type"] == "FeatureCollection");
+    int standpoints = 0, routes = 0, candidates = 0;
+    for (const auto& feature : plan["features"]) {
+        const std::string role = feature["properties"]["role"];
+        standpoints += role == "standpoint";
+        routes += role == "route";
+        candidates += role == "candidate";
+    }
+    CHECK(standpoints == summary["standpoints"].get<int>());
+    CHECK(routes == 1);
+    CHECK(candidates == 1);
+    CHECK(plan["summary"]["tour_length"].get<double>() == doctest::Approx(summary["tour_length"].get<double>()));
+}
+
+TEST_CASE("scanplan plan refuses methods it does not have") {
+    const auto r = run("plan --method onestep --quiet");
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.find("onestep") != std::string::npos);
+}
+#endif

@@ -1,0 +1,194 @@
+// `scanplan plan [SCENE]`: reads a scene, computes its geometry, solves the
+// survey plan and reports it (text or the spec's JSON summary), writing the
+// plan GeoJSON and an SVG drawing when asked for.
+#pragma once
+
+#include "args.hpp"
+#include "exit_codes.hpp"
+#include "scene_flags.hpp"
+
+#include <scanplan/core/status.hpp>
+#include <scanplan/geometry.hpp>
+#include <scanplan/io/plan_svg.hpp>
+#include <scanplan/io/plan_writer.hpp>
+#include <scanplan/io/scene.hpp>
+#include <scanplan/scan/planner.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <limits>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace scanplan::cli {
+
+inline const std::string plan_usage = std::string(
+    "usage: scanplan plan [SCENE.geojson] [flags]\n"
+    "  Plans a laser-scanning survey of the scene: the fewest standpoints that observe\n"
+    "  every wall with a registrable network, on the shortest tour through them.\n"
+    "  SCENE defaults to the bundled example scene.\n"
+    "  --method M      twostep (default) | onestep | localsearch | ls+onestep\n"
+    "  --formulation F default | paper\n"
+    "  --time-limit S  stop the solve after S seconds with the best plan so far\n"
+    "  --seed N        seed of the randomised parts (local search)\n") +
+    detail::parameter_flags_usage + std::string(
+    "  --threads N     visibility threads (default: all)\n"
+    "  -o FILE         write the plan GeoJSON (written also for infeasible scenes)\n"
+    "  --svg FILE      draw the plan: route, registration network, numbered standpoints\n"
+    "  --json          print the plan's summary object as JSON instead of the text report\n"
+    "  --quiet         no progress or solver log on stderr\n"
+    "exit codes: 0 optimal, 3 infeasible, 5 stopped by a limit or Ctrl-C (the best plan\n"
+    "  is still written, optimal false), 2 bad input, 1 internal error\n");
+
+namespace detail {
+
+inline bool is_one_of(const std::string& v, std::initializer_list<std::string_view> options) {
+    for (auto o : options)
+        if (v == o) return true;
+    return false;
+}
+
+} // namespace detail
+
+inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
+    args a(argc, argv, 2,
+           detail::with(detail::parameter_flags(), {"--method", "--formulation", "--time-limit", "--seed", "-o", "--svg", "--threads"}),
+           detail::with(detail::parameter_switches(), {"--json", "--quiet", "--help"}));
+    if (a.has("--help")) {
+        std::cout << plan_usage;
+        return exit_ok;
+    }
+    std::string file;
+    if (a.positional().size() > 1) throw args::usage(std::string("plan takes at most one scene file\n") + plan_usage);
+    if (a.positional().size() == 1) {
+        file = a.positional()[0];
+    } else {
+#ifdef SCANPLAN_DEFAULT_SCENE
+        file = SCANPLAN_DEFAULT_SCENE;
+#else
+        throw args::usage(std::string("plan needs a scene file (this build bundles no default scene)\n") + plan_usage);
+#endif
+    }
+    const std::string method = a.get("--method").value_or(scan::plan_options{}.method);
+    if (!detail::is_one_of(method, {"onestep", "twostep", "localsearch", "ls+onestep"}))
+        throw args::usage("flag --method expects onestep, twostep, localsearch or ls+onestep, got '" + method + "'");
+    const std::string formulation = a.get("--formulation").value_or("default");
+    if (!detail::is_one_of(formulation, {"default", "paper"}))
+        throw args::usage("flag --formulation expects default or paper, got '" + formulation + "'");
+    const double time_limit = a.number("--time-limit", std::numeric_limits<double>::infinity(), true);
+    const double seed = a.number("--seed", 0);
+    if (seed < 0 || seed != std::floor(seed) || seed > 4294967295.0) throw args::usage("flag --seed expects a non-negative integer");
+    const double threads = a.number("--threads", 0);
+    if (threads < 0 || threads != std::floor(threads)) throw args::usage("flag --threads expects a non-negative integer");
+    const bool quiet = a.has("--quiet"), json = a.has("--json");
+
+    io::scene scene = io::read_scene(file);
+    detail::apply_parameter_flags(a, scene.description.parameters);
+    if (!quiet)
+        for (const auto& w : scene.warnings) std::fprintf(stderr, "scanplan: warning: %s\n", w.c_str());
+
+    geometry::geometry_options gopt;
+    gopt.threads = static_cast<unsigned>(threads);
+    gopt.stop = &stop;
+    if (!quiet) std::fprintf(stderr, "scanplan: computing the geometry of %s ...\n", file.c_str());
+    const geometry::scene_geometry g = geometry::compute_scene_geometry(scene.description, gopt);
+    if (g.interrupted) {
+        std::cerr << "scanplan: plan interrupted while computing the geometry; nothing written\n";
+        return exit_stopped;
+    }
+    if (!quiet) {
+        for (const auto& w : g.warnings) std::fprintf(stderr, "scanplan: warning: %s\n", w.c_str());
+        std::fprintf(stderr, "scanplan: geometry: %zu candidates, %zu coverage segments, %zu registrability edges, %.2f m uncoverable (%.2f s)\n",
+                     g.candidates.size(), g.segments.size(), g.registrability.size(), g.uncoverable_length, g.seconds.total);
+        std::fprintf(stderr, "scanplan: planning with %s ...\n", method.c_str());
+    }
+
+    scan::plan_options opt;
+    opt.method = method;
+    opt.redundancy = g.parameters.redundancy;
+    opt.closed_tour = g.parameters.tour != "open";
+    opt.lim.time_limit_s = time_limit;
+    opt.lim.stop = &stop;
+    if (!quiet) opt.log.sink = [](std::string_view line) { std::cerr << line << '\n'; };
+    opt.seed = static_cast<unsigned>(seed);
+    opt.formulation = formulation;
+    scan::plan p = scan::solve_plan(g, opt);
+    if (p.method.empty()) p.method = method;
+    if (is_limit(p.status)) p.optimal = false;
+
+    const bool infeasible = p.status == termination::infeasible;
+    const bool has_plan = !infeasible && !p.standpoints.empty();
+    const nlohmann::json parameters = detail::parameters_json(g.parameters);
+    std::vector<std::string> written;
+    if (infeasible || has_plan) {
+        if (auto out = a.get("-o")) {
+            io::write_plan_file(*out, p, g, scene, parameters);
+            written.push_back(*out);
+        }
+        if (auto svg = a.get("--svg")) {
+            io::plan_svg_options so;
+            so.title = !scene.name.empty() ? scene.name : std::filesystem::path(file).filename().string();
+            io::write_plan_svg_file(*svg, p, g, so);
+            written.push_back(*svg);
+        }
+    } else if (a.has("-o") || a.has("--svg")) {
+        std::fprintf(stderr, "scanplan: no plan found (%s); nothing written\n", std::string(to_string(p.status)).c_str());
+    }
+
+    const nlohmann::json summary = io::plan_summary(p, g, parameters);
+    if (json) {
+        std::cout << summary.dump() << "\n";
+    } else {
+        std::printf("scene          %s (%s)\n", scene.name.c_str(), file.c_str());
+        std::printf("method         %s (formulation %s)\n", p.method.c_str(), formulation.c_str());
+        std::printf("status         %s\n", std::string(to_string(p.status)).c_str());
+        if (infeasible) {
+            std::printf("reason         %s\n", summary.value("reason", std::string()).c_str());
+            const auto& fo = summary["feasible_overlaps"];
+            if (fo.is_object())
+                std::printf("feasible at    min_wall_overlap %.3f m, min_floor_overlap %.3f m^2\n",
+                            fo["min_wall_overlap"].get<double>(), fo["min_floor_overlap"].get<double>());
+        } else if (has_plan) {
+            std::printf("standpoints    %zu (lower bound %.0f)\n", p.standpoints.size(), std::ceil(p.bound_standpoints - 1e-6));
+            std::printf("tour length    %.2f m, %s (lower bound %.2f m)\n", p.tour_length, p.closed_tour ? "closed" : "open",
+                        p.bound_tour_length);
+            std::printf("registration   %zu links, redundancy %d\n", p.registration.size(), p.redundancy);
+            std::printf("optimal        %s (gap %.4g)\n", p.optimal ? "yes" : "no", p.gap);
+            std::string route;
+            const std::size_t shown = std::min<std::size_t>(p.standpoints.size(), 30);
+            for (std::size_t k = 0; k < shown; ++k) {
+                if (k) route += " -> ";
+                route += std::to_string(p.standpoints[k]);
+            }
+            if (shown < p.standpoints.size()) {
+                route += " -> ... (";
+                route += std::to_string(p.standpoints.size() - shown);
+                route += " more)";
+            }
+            if (p.closed_tour && p.standpoints.size() > 1) {
+                route += " -> ";
+                route += std::to_string(p.standpoints.front());
+            }
+            std::printf("route          %s\n", route.c_str());
+        } else {
+            std::printf("standpoints    none found before the solve stopped\n");
+        }
+        std::printf("candidates     %zu, %zu registrability edges, %.2f m of wall uncoverable\n", g.candidates.size(),
+                    g.registrability.size(), g.uncoverable_length);
+        std::printf("time           %.2f s solve, %.2f s geometry, %lld nodes\n", p.time_s, g.seconds.total, p.nodes);
+        for (const auto& w : written) std::printf("written        %s\n", w.c_str());
+    }
+    if (p.status == termination::optimal) return exit_ok;
+    if (infeasible) return exit_infeasible;
+    if (is_limit(p.status)) return exit_stopped;
+    return exit_code_for(p.status);
+}
+
+} // namespace scanplan::cli

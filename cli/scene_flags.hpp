@@ -1,0 +1,64 @@
+// The spec's scene parameter flags (--grid-size ... --observe-floor), shared by
+// the commands that read a scene (inspect, plan): flag lists, parsing, JSON.
+#pragma once
+
+#include "args.hpp"
+
+#include <scanplan/geometry/scene_parameters.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <set>
+#include <string>
+
+namespace scanplan::cli::detail {
+
+/// The parameter flags that take a value.
+inline std::set<std::string> parameter_flags() {
+    return {"--grid-size", "--min-range", "--max-range", "--max-incidence", "--min-wall-overlap",
+            "--min-floor-overlap", "--clearance", "--redundancy", "--tour"};
+}
+
+/// The parameter flags without a value.
+inline std::set<std::string> parameter_switches() { return {"--observe-floor"}; }
+
+/// `base` plus `more` (to build the flag sets of a command).
+inline std::set<std::string> with(std::set<std::string> base, const std::set<std::string>& more) {
+    base.insert(more.begin(), more.end());
+    return base;
+}
+
+inline constexpr const char* parameter_flags_usage =
+    "  --grid-size G --min-range D --max-range D --max-incidence DEG --min-wall-overlap L\n"
+    "  --min-floor-overlap A --clearance C --redundancy K --tour closed|open --observe-floor\n"
+    "                  override the scene's parameters\n";
+
+/// Applies the parameter flags over the scene's parameters.
+inline void apply_parameter_flags(const args& a, geometry::scene_parameters& p) {
+    p.grid_size = a.number("--grid-size", p.grid_size);
+    p.min_range = a.number("--min-range", p.min_range);
+    p.max_range = a.number("--max-range", p.max_range);
+    p.max_incidence_deg = a.number("--max-incidence", p.max_incidence_deg);
+    p.min_wall_overlap = a.number("--min-wall-overlap", p.min_wall_overlap);
+    p.min_floor_overlap = a.number("--min-floor-overlap", p.min_floor_overlap);
+    p.clearance = a.number("--clearance", p.clearance);
+    if (a.has("--redundancy")) {
+        const double k = a.number("--redundancy", 1);
+        if (k != std::floor(k)) throw args::usage("flag --redundancy expects an integer");
+        p.redundancy = static_cast<int>(k);
+    }
+    if (auto t = a.get("--tour")) p.tour = *t;
+    if (a.has("--observe-floor")) p.observe_floor = true;
+    if (auto why = geometry::check(p); !why.empty()) throw args::usage("bad parameter: " + why);
+}
+
+/// Every parameter in force, under the spec's JSON names.
+inline nlohmann::json parameters_json(const geometry::scene_parameters& p) {
+    return {{"grid_size", p.grid_size}, {"min_range", p.min_range}, {"max_range", p.max_range},
+            {"max_incidence_deg", p.max_incidence_deg}, {"min_wall_overlap", p.min_wall_overlap},
+            {"min_floor_overlap", p.min_floor_overlap}, {"clearance", p.clearance}, {"redundancy", p.redundancy},
+            {"tour", p.tour}, {"observe_floor", p.observe_floor}};
+}
+
+} // namespace scanplan::cli::detail

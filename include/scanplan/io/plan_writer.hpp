@@ -1,0 +1,396 @@
+// Plan writer: a scan::plan as the spec's plan GeoJSON FeatureCollection
+// (standpoints, route, registration, candidates, uncoverable, conflict, summary),
+// in the scene's own coordinates, with an atomic file variant. CGAL-free.
+#pragma once
+
+#include <scanplan/core/error.hpp>
+#include <scanplan/core/status.hpp>
+#include <scanplan/geometry/scene_geometry.hpp>
+#include <scanplan/scan/plan.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <concepts>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <limits>
+#include <numeric>
+#include <ostream>
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+namespace scanplan::io {
+
+/// Maps a point of the local metric frame to the scene's own coordinates
+/// (`scene::frame.to_scene`). An empty function means the identity.
+using to_scene_fn = std::function<std::array<double, 2>(geometry::point)>;
+
+/// Anything with `to_scene(point)` (io::coordinate_frame), or with a `frame`
+/// that has one (io::scene): the writers accept those directly, so that this
+/// header need not include the (CGAL) scene reader.
+template <class F>
+concept scene_frame = requires(const F& f, geometry::point p) {
+    { f.to_scene(p) } -> std::convertible_to<std::array<double, 2>>;
+};
+template <class S>
+concept scene_with_frame = requires(const S& s) {
+    { s.frame } -> scene_frame;
+};
+
+template <class S>
+    requires scene_frame<S> || scene_with_frame<S>
+to_scene_fn to_scene_of(const S& s) {
+    if constexpr (scene_with_frame<S>)
+        return [&s](geometry::point p) { return std::array<double, 2>(s.frame.to_scene(p)); };
+    else
+        return [&s](geometry::point p) { return std::array<double, 2>(s.to_scene(p)); };
+}
+
+/// Why an infeasible scene has no plan, from its geometry alone: the
+/// components of the registrability graph, the walls the best of them misses,
+/// and the largest overlap thresholds at which one component would cover R.
+struct infeasibility_diagnosis {
+    struct component {
+        std::vector<int> candidates; ///< sorted candidate ids
+        double wall_length = 0;      ///< length of coverable wall some member observes [m]
+    };
+    std::vector<component> components;  ///< by wall_length, largest first
+    std::vector<int> conflict_segments; ///< indices into geometry.segments the best component misses
+    double conflict_length = 0;
+    bool explained = false;             ///< no component covers R (and holds every fixed point)
+    bool has_feasible_overlaps = false;
+    double feasible_min_wall_overlap = 0, feasible_min_floor_overlap = 0;
+    std::string reason;                 ///< in words
+};
+
+namespace detail {
+
+/// Concatenation without `"literal" + std::string&&` (GCC 12's false -Wrestrict).
+inline std::string cat(std::initializer_list<std::string_view> parts) {
+    std::string out;
+    for (auto p : parts) out.append(p.data(), p.size());
+    return out;
+}
+
+struct union_find {
+    std::vector<int> parent;
+    explicit union_find(std::size_t n) : parent(n) { std::iota(parent.begin(), parent.end(), 0); }
+    int find(int x) {
+        while (parent[x] != x) x = parent[x] = parent[parent[x]];
+        return x;
+    }
+    void unite(int a, int b) { parent[find(a)] = find(b); }
+};
+
+/// Components of the candidates under `edges` (pairs): does one of them
+/// observe every coverable segment (and floor face) and hold every fixed candidate?
+template <class Edges>
+bool one_component_covers(const geometry::scene_geometry& g, const Edges& edges) {
+    const std::size_t n = g.candidates.size();
+    if (n == 0) return g.segments.empty() && g.fixed.empty();
+    union_find uf(n);
+    for (const auto& [p, q] : edges) uf.unite(p, q);
+    // Roots of the components that could still cover everything.
+    std::vector<int> alive;
+    for (std::size_t c = 0; c < n; ++c)
+        if (uf.find(static_cast<int>(c)) == static_cast<int>(c)) alive.push_back(static_cast<int>(c));
+    for (int f : g.fixed) {
+        const int r = uf.find(f);
+        std::erase_if(alive, [&](int c) { return c != r; });
+    }
+    std::vector<std::size_t> stamp(n, 0);
+    std::size_t row = 0;
+    auto keep_observers = [&](const std::vector<int>& observers) {
+        ++row;
+        for (int o : observers) stamp[uf.find(o)] = row;
+        std::erase_if(alive, [&](int c) { return stamp[c] != row; });
+    };
+    for (std::size_t s = 0; s < g.segments.size() && !alive.empty(); ++s) keep_observers(g.segments[s].observers);
+    for (std::size_t f = 0; f < g.floor_faces.size() && !alive.empty(); ++f) keep_observers(g.floor_faces[f].observers);
+    return !alive.empty();
+}
+
+} // namespace detail
+
+/// Diagnoses an infeasible scene (default registrability rule, connectivity:
+/// redundancy 1). `explained` is false when one registrability component does
+/// cover R; the cause then lies elsewhere (redundancy, routes, limits).
+inline infeasibility_diagnosis diagnose_infeasible(const geometry::scene_geometry& g) {
+    infeasibility_diagnosis d;
+    const std::size_t n = g.candidates.size();
+    std::vector<std::pair<int, int>> edges;
+    for (const auto& e : g.registrability) edges.emplace_back(e.p, e.q);
+    detail::union_find uf(n);
+    for (const auto& [p, q] : edges) uf.unite(p, q);
+    std::vector<int> index(n, -1);
+    for (std::size_t c = 0; c < n; ++c) {
+        const int r = uf.find(static_cast<int>(c));
+        if (index[r] < 0) index[r] = static_cast<int>(d.components.size()), d.components.emplace_back();
+        d.components[index[r]].candidates.push_back(static_cast<int>(c));
+    }
+    std::vector<std::vector<int>> seen_by(d.components.size()); // per component: segments observed
+    for (std::size_t s = 0; s < g.segments.size(); ++s) {
+        std::vector<int> comps;
+        for (int o : g.segments[s].observers) comps.push_back(index[uf.find(o)]);
+        std::sort(comps.begin(), comps.end());
+        comps.erase(std::unique(comps.begin(), comps.end()), comps.end());
+        for (int c : comps) seen_by[c].push_back(static_cast<int>(s)), d.components[c].wall_length += g.segments[s].length;
+    }
+    std::vector<int> order(d.components.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return d.components[a].wall_length > d.components[b].wall_length; });
+    if (!order.empty()) {
+        std::vector<char> covered(g.segments.size(), 0);
+        for (int s : seen_by[order.front()]) covered[s] = 1;
+        for (std::size_t s = 0; s < g.segments.size(); ++s)
+            if (!covered[s]) d.conflict_segments.push_back(static_cast<int>(s)), d.conflict_length += g.segments[s].length;
+    }
+    std::vector<infeasibility_diagnosis::component> sorted;
+    for (int c : order) sorted.push_back(std::move(d.components[c]));
+    d.components = std::move(sorted);
+
+    d.explained = !detail::one_component_covers(g, edges);
+    if (!d.explained) {
+        d.reason = "one registrability component covers every coverable wall; the plan is infeasible for another reason "
+                   "(redundancy, fixed standpoints or travel)";
+        return d;
+    }
+    char metres[32];
+    std::snprintf(metres, sizeof metres, "%.2f", d.conflict_length);
+    d.reason = detail::cat({"no registrability component of the ", std::to_string(n),
+                            " candidates observes every wall (and holds every fixed standpoint): the best of ",
+                            std::to_string(d.components.size()), " components misses ", metres, " m of wall"});
+
+    // Largest thresholds t * (L_min, A_min), t in [0, 1), at which one component covers R:
+    // the pair p, q is registrable at t when t <= t_pq = min(L_pq / L_min, A_pq / A_min).
+    const double L = g.parameters.min_wall_overlap, A = g.parameters.min_floor_overlap;
+    if (!(L > 0 || A > 0)) return d;
+    std::vector<std::pair<double, std::pair<int, int>>> by_t;
+    for (const auto& o : g.overlaps) {
+        const double tw = L > 0 ? o.wall / L : std::numeric_limits<double>::infinity();
+        const double tf = A > 0 ? o.floor / A : std::numeric_limits<double>::infinity();
+        const double t = std::min(tw, tf);
+        if (t > 0) by_t.push_back({t, {o.p, o.q}});
+    }
+    std::sort(by_t.begin(), by_t.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    auto feasible_with = [&](std::size_t k) { // the k pairs of largest t_pq
+        std::vector<std::pair<int, int>> e;
+        for (std::size_t i = 0; i < k; ++i) e.push_back(by_t[i].second);
+        return detail::one_component_covers(g, e);
+    };
+    if (by_t.empty() || !feasible_with(by_t.size())) return d;
+    std::size_t lo = 1, hi = by_t.size(); // smallest k that is feasible
+    while (lo < hi) {
+        const std::size_t mid = lo + (hi - lo) / 2;
+        if (feasible_with(mid)) hi = mid;
+        else lo = mid + 1;
+    }
+    const double t = std::min(1.0, by_t[lo - 1].first) * (1 - 1e-9);
+    d.has_feasible_overlaps = true;
+    d.feasible_min_wall_overlap = t * L;
+    d.feasible_min_floor_overlap = t * A;
+    return d;
+}
+
+namespace detail {
+
+inline nlohmann::json position(const to_scene_fn& f, geometry::point p) {
+    if (!f) return nlohmann::json::array({p.x, p.y});
+    const auto q = f(p);
+    return nlohmann::json::array({q[0], q[1]});
+}
+
+inline nlohmann::json feature(const nlohmann::json& geometry, nlohmann::json properties) {
+    return {{"type", "Feature"}, {"geometry", geometry}, {"properties", std::move(properties)}};
+}
+
+/// The route through the standpoints in order along the geodesic paths
+/// (a straight leg where no path is known), back to the first when closed.
+inline std::vector<geometry::point> route_polyline(const scan::plan& p, const geometry::scene_geometry& g) {
+    std::vector<geometry::point> out;
+    const auto& sp = p.standpoints;
+    if (sp.empty()) return out;
+    auto at = [&](int c) { return g.candidates.at(static_cast<std::size_t>(c)); };
+    out.push_back(at(sp.front()));
+    const std::size_t legs = p.closed_tour && sp.size() > 1 ? sp.size() : sp.size() - 1;
+    const bool routed = g.routes.size() == g.candidates.size() && !g.routes.distance.empty();
+    for (std::size_t k = 0; k < legs; ++k) {
+        const int a = sp[k], b = sp[(k + 1) % sp.size()];
+        std::vector<geometry::point> leg;
+        if (routed) leg = g.routes.path(a, b);
+        if (leg.size() < 2) leg = {at(a), at(b)};
+        for (std::size_t i = 1; i < leg.size(); ++i)
+            if (!(leg[i] == out.back())) out.push_back(leg[i]);
+    }
+    if (out.size() == 1) out.push_back(out.front()); // one standpoint: a degenerate LineString
+    return out;
+}
+
+} // namespace detail
+
+/// The top-level "summary" object of the spec (every key, plus `status`;
+/// infeasible plans add `reason` and `feasible_overlaps`).
+/// `diagnosis`: that of diagnose_infeasible(g) when already at hand.
+inline nlohmann::json plan_summary(const scan::plan& p, const geometry::scene_geometry& g,
+                                   const nlohmann::json& parameters_in_force,
+                                   const infeasibility_diagnosis* diagnosis = nullptr) {
+    const bool infeasible = p.status == termination::infeasible;
+    nlohmann::json s;
+    s["method"] = p.method;
+    s["standpoints"] = infeasible ? 0 : p.standpoints.size();
+    s["tour_length"] = infeasible ? 0.0 : p.tour_length;
+    s["optimal"] = !infeasible && p.optimal;
+    s["gap"] = p.gap;
+    s["bound_standpoints"] = p.bound_standpoints;
+    s["bound_tour_length"] = p.bound_tour_length;
+    s["redundancy"] = p.redundancy;
+    s["candidates"] = g.candidates.size();
+    s["registrability_edges"] = g.registrability.size();
+    s["uncoverable_length"] = g.uncoverable_length;
+    s["time_s"] = p.time_s;
+    s["nodes"] = p.nodes;
+    s["parameters"] = parameters_in_force.is_null() ? nlohmann::json::object() : parameters_in_force;
+    s["status"] = std::string(to_string(p.status));
+    s["closed_tour"] = p.closed_tour;
+    if (infeasible) {
+        const auto d = diagnosis ? *diagnosis : diagnose_infeasible(g);
+        s["reason"] = p.reason.empty() ? d.reason : p.reason;
+        s["feasible_overlaps"] = d.has_feasible_overlaps
+                                     ? nlohmann::json{{"min_wall_overlap", d.feasible_min_wall_overlap},
+                                                      {"min_floor_overlap", d.feasible_min_floor_overlap}}
+                                     : nlohmann::json(nullptr);
+    } else if (!p.reason.empty()) {
+        s["reason"] = p.reason;
+    }
+    return s;
+}
+
+/// The plan as the spec's GeoJSON FeatureCollection (a JSON value).
+inline nlohmann::json plan_geojson(const scan::plan& p, const geometry::scene_geometry& g, const to_scene_fn& to_scene,
+                                   const nlohmann::json& parameters_in_force) {
+    using nlohmann::json;
+    const bool infeasible = p.status == termination::infeasible;
+    auto pos = [&](geometry::point q) { return detail::position(to_scene, q); };
+    auto cand = [&](int c) { return g.candidates.at(static_cast<std::size_t>(c)); };
+    json features = json::array();
+    infeasibility_diagnosis d;
+    if (infeasible) d = diagnose_infeasible(g);
+    if (!infeasible) {
+        for (std::size_t k = 0; k < p.standpoints.size(); ++k) {
+            const int c = p.standpoints[k];
+            const bool fixed = std::find(g.fixed.begin(), g.fixed.end(), c) != g.fixed.end();
+            features.push_back(detail::feature({{"type", "Point"}, {"coordinates", pos(cand(c))}},
+                                               {{"role", "standpoint"}, {"id", c}, {"order", k}, {"fixed", fixed}}));
+        }
+        if (!p.standpoints.empty()) {
+            json line = json::array();
+            for (const auto& q : detail::route_polyline(p, g)) line.push_back(pos(q));
+            features.push_back(detail::feature({{"type", "LineString"}, {"coordinates", std::move(line)}},
+                                               {{"role", "route"}, {"length", p.tour_length}, {"closed", p.closed_tour}}));
+        }
+        for (const auto& l : p.registration)
+            features.push_back(detail::feature(
+                {{"type", "LineString"}, {"coordinates", json::array({pos(cand(l.a)), pos(cand(l.b))})}},
+                {{"role", "registration"}, {"a", l.a}, {"b", l.b}, {"wall_overlap", l.wall_overlap}, {"floor_overlap", l.floor_overlap}}));
+    }
+    {
+        json pts = json::array();
+        for (const auto& c : g.candidates) pts.push_back(pos(c));
+        features.push_back(detail::feature({{"type", "MultiPoint"}, {"coordinates", std::move(pts)}},
+                                           {{"role", "candidate"}, {"count", g.candidates.size()}}));
+    }
+    if (!g.uncoverable.empty() || !g.dropped_walls.empty()) {
+        json lines = json::array();
+        for (const auto& s : g.uncoverable) lines.push_back(json::array({pos(s.a), pos(s.b)}));
+        for (const auto& [a, b] : g.dropped_walls) lines.push_back(json::array({pos(a), pos(b)}));
+        features.push_back(detail::feature({{"type", "MultiLineString"}, {"coordinates", std::move(lines)}},
+                                           {{"role", "uncoverable"}, {"length", g.uncoverable_length}}));
+    }
+    if (infeasible) {
+        json lines = json::array(), comps = json::array();
+        for (int s : d.conflict_segments) lines.push_back(json::array({pos(g.segments[s].a), pos(g.segments[s].b)}));
+        for (const auto& c : d.components) comps.push_back({{"candidates", c.candidates}, {"wall_length", c.wall_length}});
+        features.push_back(detail::feature({{"type", "MultiLineString"}, {"coordinates", std::move(lines)}},
+                                           {{"role", "conflict"}, {"length", d.conflict_length}, {"components", std::move(comps)}}));
+    }
+    return {{"type", "FeatureCollection"}, {"features", std::move(features)},
+            {"summary", plan_summary(p, g, parameters_in_force, infeasible ? &d : nullptr)}};
+}
+
+/// Writes the plan FeatureCollection (one line of JSON and a newline).
+inline void write_plan_geojson(std::ostream& os, const scan::plan& p, const geometry::scene_geometry& g,
+                               const to_scene_fn& to_scene, const nlohmann::json& parameters_in_force) {
+    os << plan_geojson(p, g, to_scene, parameters_in_force).dump() << '\n';
+}
+
+/// Same, with the coordinates through `scn.frame.to_scene` (io::scene) or
+/// `scn.to_scene` (io::coordinate_frame).
+template <class S>
+    requires scene_frame<S> || scene_with_frame<S>
+void write_plan_geojson(std::ostream& os, const scan::plan& p, const geometry::scene_geometry& g, const S& scn,
+                        const nlohmann::json& parameters_in_force) {
+    write_plan_geojson(os, p, g, to_scene_of(scn), parameters_in_force);
+}
+
+namespace detail {
+
+/// Writes `path` through `path.tmp` and an atomic rename: a reader sees the old
+/// file or the whole new one, never half of it. Throws io_error("<id>").
+inline void write_file_atomically(const std::string& path, const std::string& id,
+                                  const std::function<void(std::ostream&)>& write) {
+    const std::string tmp = path + ".tmp";
+    auto fail = [&](const std::string& why) {
+        std::error_code ignored;
+        std::filesystem::remove(tmp, ignored);
+        throw io_error(id, path, why);
+    };
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) fail(cat({"cannot create ", tmp, ": ", std::strerror(errno)}));
+        try {
+            write(out);
+        } catch (...) {
+            out.close();
+            std::error_code ignored;
+            std::filesystem::remove(tmp, ignored);
+            throw;
+        }
+        out.flush();
+        if (!out) fail(cat({"write to ", tmp, " failed"}));
+        out.close();
+        if (out.fail()) fail(cat({"closing ", tmp, " failed"}));
+    }
+    std::error_code ec;
+    std::filesystem::rename(tmp, path, ec);
+    if (ec) fail(cat({"cannot rename ", tmp, ": ", ec.message()}));
+}
+
+} // namespace detail
+
+/// write_plan_geojson to `path` (via `path.tmp` and an atomic rename).
+/// Throws scanplan::io_error("plan.write") on failure; no partial file is left.
+inline void write_plan_file(const std::string& path, const scan::plan& p, const geometry::scene_geometry& g,
+                            const to_scene_fn& to_scene, const nlohmann::json& parameters_in_force) {
+    const std::string text = plan_geojson(p, g, to_scene, parameters_in_force).dump() + "\n";
+    detail::write_file_atomically(path, "plan.write", [&](std::ostream& os) { os << text; });
+}
+
+template <class S>
+    requires scene_frame<S> || scene_with_frame<S>
+void write_plan_file(const std::string& path, const scan::plan& p, const geometry::scene_geometry& g, const S& scn,
+                     const nlohmann::json& parameters_in_force) {
+    write_plan_file(path, p, g, to_scene_of(scn), parameters_in_force);
+}
+
+} // namespace scanplan::io
