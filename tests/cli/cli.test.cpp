@@ -177,3 +177,22 @@ TEST_CASE("scanplan plan refuses methods it does not have") {
     CHECK(r.out.find("onestep") != std::string::npos);
 }
 #endif
+
+#ifdef SCANPLAN_CLI
+TEST_CASE("scanplan inspect --json reports the geometry keys of the issue") {
+    const auto r = run_stdout("inspect " + scanplan::test::data_path("scenes/waterloo_a.geojson") + " --json");
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    for (const char* key : {"candidates", "wall_length", "coverable_length", "uncoverable_length", "segments",
+                            "registrability_edges", "seconds"})
+        CHECK_MESSAGE(j.contains(key), key);
+    // The data README gives about 468 candidates for waterloo_a at its own parameters.
+    CHECK(j["candidates"].get<int>() == 468);
+}
+
+TEST_CASE("a scene that is not JSON is bad input") {
+    const auto r = run("inspect " + scanplan::test::data_path("bad/mps_garbage.mps"));
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.find("mps_garbage.mps") != std::string::npos);
+}
+#endif
