@@ -141,6 +141,19 @@ TEST_CASE("bad TSPLIB input: exit code 2 with the line") {
 #endif
 
 #ifdef SCANPLAN_CLI
+TEST_CASE("scanplan plan --method onestep is never worse than twostep on the bundled scene") {
+    // Proving OneStep optimal here takes minutes; stopped early it still starts from TwoStep's plan.
+    const auto one = run_stdout("plan --method onestep --json --quiet --time-limit 10");
+    const auto two = run_stdout("plan --method twostep --json --quiet --time-limit 60");
+    CHECK((one.exit_code == 0 || one.exit_code == 5));
+    REQUIRE(two.exit_code == 0);
+    const auto a = nlohmann::json::parse(one.out), b = nlohmann::json::parse(two.out);
+    CHECK(a["method"] == "onestep");
+    CHECK(a["optimal"] == (one.exit_code == 0));
+    CHECK(a["standpoints"].get<int>() == b["standpoints"].get<int>());
+    CHECK(a["tour_length"].get<double>() <= b["tour_length"].get<double>() + 1e-9);
+}
+
 TEST_CASE("scanplan plan on the bundled scene writes a plan file of the spec") {
     const std::string out = "/tmp/scanplan_cli_plan.geojson";
     std::remove(out.c_str());
@@ -172,9 +185,9 @@ TEST_CASE("scanplan plan on the bundled scene writes a plan file of the spec") {
 }
 
 TEST_CASE("scanplan plan refuses methods it does not have") {
-    const auto r = run("plan --method onestep --quiet");
+    const auto r = run("plan --method localsearch --quiet");
     CHECK(r.exit_code == 2);
-    CHECK(r.out.find("onestep") != std::string::npos);
+    CHECK(r.out.find("localsearch") != std::string::npos);
 }
 #endif
 

@@ -173,5 +173,29 @@ TEST_CASE("an open tour is a path, and an impossible scene is infeasible with a 
     CHECK(q.status == termination::infeasible);
     CHECK_FALSE(q.reason.empty());
     CHECK(q.standpoints.empty());
-    CHECK_THROWS_AS(scan::solve_plan(g, scan::plan_options{"onestep"}), scanplan::invalid_argument);
+    CHECK_THROWS_AS(scan::solve_plan(g, scan::plan_options{"localsearch"}), scanplan::invalid_argument);
+}
+
+TEST_CASE("OneStep gives the brute-force optimum: fewest standpoints, then the shortest tour") {
+    for (const auto& rows : std::vector<std::vector<std::vector<int>>>{{{0}, {3}, {8}, {11}, {5, 6}},
+                                                                        {{0, 4}, {3, 7}, {9, 10}, {1, 2, 6}},
+                                                                        {{0}, {11}}}) {
+        const auto g = grid_scene(rows, true);
+        scan::plan_options one;
+        one.method = "onestep";
+        const scan::plan p = scan::solve_plan(g, one);
+        REQUIRE(p.status == termination::optimal);
+        const auto [k, tour] = brute_force(g);
+        CHECK(static_cast<int>(p.standpoints.size()) == k);
+        CHECK(p.tour_length == doctest::Approx(tour));
+        std::vector<int> chosen = p.standpoints;
+        std::sort(chosen.begin(), chosen.end());
+        CHECK(std::adjacent_find(chosen.begin(), chosen.end()) == chosen.end()); // each visited once
+        CHECK(covers(g, chosen));
+        CHECK(connected(g, chosen));
+        // Never worse than TwoStep.
+        const scan::plan two = scan::solve_plan(g, scan::plan_options{});
+        CHECK(p.standpoints.size() <= two.standpoints.size());
+        CHECK(p.tour_length <= two.tour_length + 1e-9);
+    }
 }

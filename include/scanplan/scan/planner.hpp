@@ -7,6 +7,7 @@
 #include "../core/status.hpp"
 #include "../geometry/scene_geometry.hpp"
 #include "../graph/bridge_separator.hpp"
+#include "../graph/connectivity_separator.hpp"
 #include "../graph/tsp.hpp"
 #include "../lp/lp_problem.hpp"
 #include "../mip/branch_and_cut.hpp"
@@ -24,7 +25,7 @@
 namespace scanplan::scan {
 
 struct plan_options {
-    std::string method = "twostep";     ///< twostep (onestep, localsearch, ls+onestep: not yet)
+    std::string method = "twostep";     ///< twostep or onestep (localsearch, ls+onestep: not yet)
     std::string formulation = "default"; ///< default or paper (not yet distinguished for twostep)
     int redundancy = 1;                  ///< 1 connected, 2 after-pruning-2-edge-connected
     bool closed_tour = true;
@@ -210,13 +211,184 @@ inline plan solve_two_step(const geometry::scene_geometry& g, const plan_options
     return out;
 }
 
-/// Dispatches on opt.method. Only "twostep" exists so far; the others throw
-/// invalid_argument("scan.method_unavailable") rather than plan something else.
+/// OneStep (the paper's hierarchical model). Level 1 is TwoStep's (its plan
+/// is also the MIP start, so OneStep is never worse than TwoStep); level 2
+/// minimizes the geodesic tour over tour-edge variables y_pq in {0, 1, 2}
+/// for every reachable pair of candidates, with degree rows y(delta(p)) =
+/// 2 x_p, the standpoint count held at its optimum, and generalized subtour
+/// cuts y(delta(S)) >= 2 (x_i + x_j - 1) by max-flow; an open tour gets a
+/// depot at distance 0 from every candidate. All pairs enter the LP, so the
+/// model is limited to max_onestep_candidates candidates for now.
+inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options& opt) {
+    constexpr int max_onestep_candidates = 250;
+    deadline clock(opt.lim);
+    const int n = static_cast<int>(g.candidates.size());
+    if (n > max_onestep_candidates)
+        throw invalid_argument("scan.too_large", "onestep puts every candidate pair in the LP and is limited to " +
+                                                     std::to_string(max_onestep_candidates) + " candidates for now; this scene has " +
+                                                     std::to_string(n) + " (use --method twostep or a coarser --grid-size)");
+    plan two = solve_two_step(g, opt);
+    two.method = "onestep";
+    if (two.standpoints.size() <= 1 || two.status == termination::infeasible) return two;
+    if (!(two.bound_standpoints >= static_cast<double>(two.standpoints.size()) - 0.5)) {
+        two.optimal = false; // level 1 unproven: level 2 cannot be exact
+        return two;
+    }
+    const int z1 = static_cast<int>(two.standpoints.size());
+    const bool open = !opt.closed_tour;
+    const int depot = open ? n : -1;
+    const int tour_nodes = n + (open ? 1 : 0);
+
+    // Level-1 columns and rows, then the depot column and the tour edges.
+    const auto rows = detail::reduced_coverage(g);
+    lp::lp_problem p;
+    for (int v = 0; v < n; ++v) p.add_column(0.0, 0.0, 1.0, {}, {}, std::string("x").append(std::to_string(v)), lp::var_kind::integer);
+    for (int f : g.fixed) p.col_lower[f] = 1.0;
+    std::vector<lp::triplet> t;
+    auto add_row = [&](double lo, double up) {
+        p.row_lower.push_back(lo);
+        p.row_upper.push_back(up);
+        return static_cast<int>(p.row_lower.size()) - 1;
+    };
+    for (const auto& r : rows) {
+        const int i = add_row(1.0, lp::inf);
+        for (int v : r) t.push_back({i, v, 1.0});
+    }
+    { // the standpoint count stays at its optimum
+        const int i = add_row(-lp::inf, static_cast<double>(z1));
+        for (int v = 0; v < n; ++v) t.push_back({i, v, 1.0});
+    }
+    std::vector<std::pair<int, int>> reg;
+    for (const auto& e : g.registrability) reg.emplace_back(std::min(e.p, e.q), std::max(e.p, e.q));
+    std::vector<int> reg_cols;
+    if (opt.redundancy == 2)
+        for (std::size_t e = 0; e < reg.size(); ++e) {
+            const auto [a, b] = reg[e];
+            const int z = p.add_column(0.0, 0.0, 1.0, {}, {}, std::string("z").append(std::to_string(e)), lp::var_kind::integer);
+            reg_cols.push_back(z);
+            for (int end : {a, b}) {
+                const int i = add_row(-lp::inf, 0.0);
+                t.push_back({i, z, 1.0});
+                t.push_back({i, end, -1.0});
+            }
+            const int i = add_row(-lp::inf, 1.0);
+            t.push_back({i, a, 1.0});
+            t.push_back({i, b, 1.0});
+            t.push_back({i, z, -1.0});
+        }
+    std::vector<int> node_cols(n);
+    for (int v = 0; v < n; ++v) node_cols[v] = v;
+    if (open) node_cols.push_back(p.add_column(0.0, 1.0, 1.0, {}, {}, "depot", lp::var_kind::integer));
+    std::vector<std::pair<int, int>> tour_edges;
+    std::vector<int> tour_cols;
+    for (int a = 0; a < tour_nodes; ++a)
+        for (int b = a + 1; b < tour_nodes; ++b) {
+            const double c = (a == depot || b == depot) ? 0.0 : g.routes(a, b);
+            if (!(c < geometry::geodesic_routes::unreachable)) continue;
+            tour_edges.emplace_back(a, b);
+            tour_cols.push_back(p.add_column(c, 0.0, 2.0, {}, {}, {}, lp::var_kind::integer));
+        }
+    std::vector<int> degree_row(tour_nodes);
+    for (int v = 0; v < tour_nodes; ++v) {
+        degree_row[v] = add_row(0.0, 0.0);
+        t.push_back({degree_row[v], node_cols[v], -2.0});
+    }
+    for (std::size_t e = 0; e < tour_edges.size(); ++e) {
+        t.push_back({degree_row[tour_edges[e].first], tour_cols[e], 1.0});
+        t.push_back({degree_row[tour_edges[e].second], tour_cols[e], 1.0});
+    }
+    p.row_names.assign(p.row_lower.size(), {});
+    p.matrix = lp::csc_matrix::from_triplets(static_cast<int>(p.row_lower.size()), static_cast<int>(p.cost.size()), t);
+
+    mip::mip_options mo;
+    mo.lim = opt.lim;
+    mo.lim.time_limit_s = std::max(0.0, opt.lim.time_limit_s - clock.elapsed_s());
+    mo.log = opt.log;
+    mo.seed = opt.seed ? opt.seed : mo.seed;
+    mip::branch_and_cut<> bc(p, mo);
+    detail::induced_connectivity connected(n, reg);
+    bc.add_separator(connected);
+    std::optional<graph::bridge_separator> bridges;
+    if (opt.redundancy == 2) bc.add_separator(bridges.emplace(n, reg, reg_cols));
+    graph::connectivity_separator tour(tour_nodes, tour_edges, node_cols, tour_cols, 2);
+    bc.add_separator(tour);
+    { // MIP start: the TwoStep plan
+        std::vector<double> start(p.cost.size(), 0.0);
+        std::vector<char> on(n, 0);
+        for (int v : two.standpoints) start[v] = 1.0, on[v] = 1;
+        for (std::size_t e = 0; e < reg_cols.size(); ++e)
+            if (on[reg[e].first] && on[reg[e].second]) start[reg_cols[e]] = 1.0;
+        if (open) start[node_cols[n]] = 1.0;
+        std::vector<int> cyc = two.standpoints;
+        if (open) cyc.push_back(depot);
+        std::map<std::pair<int, int>, int> col_of;
+        for (std::size_t e = 0; e < tour_edges.size(); ++e) col_of[tour_edges[e]] = tour_cols[e];
+        for (std::size_t s = 0; s < cyc.size(); ++s) {
+            const int a = cyc[s], b = cyc[(s + 1) % cyc.size()];
+            const auto it = col_of.find({std::min(a, b), std::max(a, b)});
+            if (it != col_of.end()) start[it->second] += 1.0;
+        }
+        bc.add_start(start);
+    }
+    const termination t2 = bc.solve();
+    plan out = two;
+    out.nodes += bc.statistics().nodes;
+    out.bound_tour_length = std::isfinite(bc.bound()) ? bc.bound() : two.bound_tour_length;
+    if (bc.has_solution()) {
+        const auto& x = bc.solution();
+        // Walk the tour (a multigraph: y = 2 is a two-standpoint tour).
+        std::vector<std::vector<int>> adj(tour_nodes);
+        for (std::size_t e = 0; e < tour_edges.size(); ++e)
+            for (int k = 0; k < static_cast<int>(std::lround(x[tour_cols[e]])); ++k) {
+                adj[tour_edges[e].first].push_back(tour_edges[e].second);
+                adj[tour_edges[e].second].push_back(tour_edges[e].first);
+            }
+        int start_node = open ? depot : -1;
+        for (int v = 0; v < n && start_node < 0; ++v)
+            if (x[v] > 0.5) start_node = v;
+        std::vector<int> order{start_node};
+        int prev = -1, cur = start_node;
+        while (true) {
+            int next = -1;
+            for (int w : adj[cur])
+                if (w != prev || adj[cur].size() == 2 && adj[cur][0] == adj[cur][1]) {
+                    next = w;
+                    break;
+                }
+            if (next < 0 || next == start_node) break;
+            order.push_back(next);
+            prev = cur;
+            cur = next;
+            if (order.size() > static_cast<std::size_t>(tour_nodes)) break;
+        }
+        if (open) order.erase(order.begin());
+        out.standpoints = order;
+        out.tour_length = 0.0;
+        for (std::size_t s = 0; s + 1 < order.size(); ++s) out.tour_length += g.routes(order[s], order[s + 1]);
+        if (opt.closed_tour && order.size() > 1) out.tour_length += g.routes(order.back(), order.front());
+        std::vector<char> on(n, 0);
+        for (int v : order) on[v] = 1;
+        out.registration.clear();
+        for (const auto& e : g.registrability)
+            if (on[e.p] && on[e.q])
+                out.registration.push_back({std::min(e.p, e.q), std::max(e.p, e.q), e.wall_overlap, e.floor_overlap});
+    }
+    out.status = t2;
+    out.optimal = t2 == termination::optimal;
+    out.gap = bc.gap();
+    out.time_s = clock.elapsed_s();
+    return out;
+}
+
+/// Dispatches on opt.method: twostep and onestep; localsearch and
+/// ls+onestep throw invalid_argument("scan.method_unavailable") rather than
+/// plan something else.
 inline plan solve_plan(const geometry::scene_geometry& g, const plan_options& opt) {
     if (opt.method == "twostep") return solve_two_step(g, opt);
-    if (opt.method == "onestep" || opt.method == "localsearch" || opt.method == "ls+onestep")
+    if (opt.method == "onestep") return solve_one_step(g, opt);
+    if (opt.method == "localsearch" || opt.method == "ls+onestep")
         throw invalid_argument("scan.method_unavailable",
-                               "method '" + opt.method + "' is not implemented yet; use --method twostep");
+                               "method '" + opt.method + "' is not implemented yet; use --method onestep or twostep");
     throw invalid_argument("scan.method", "unknown method '" + opt.method +
                                               "' (onestep, twostep, localsearch, ls+onestep)");
 }
