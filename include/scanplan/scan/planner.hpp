@@ -351,7 +351,7 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
         while (true) {
             int next = -1;
             for (int w : adj[cur])
-                if (w != prev || adj[cur].size() == 2 && adj[cur][0] == adj[cur][1]) {
+                if (w != prev || (adj[cur].size() == 2 && adj[cur][0] == adj[cur][1])) {
                     next = w;
                     break;
                 }
