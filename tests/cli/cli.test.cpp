@@ -20,8 +20,9 @@ struct run_result {
     std::string out; ///< stdout and stderr together
 };
 
-run_result run(const std::string& arguments) {
-    const std::string cmd = std::string(SCANPLAN_CLI) + " " + arguments + " 2>&1";
+/// Runs the scanplan program; `with_stderr` merges stderr into `out`, else drops it.
+run_result run(const std::string& arguments, bool with_stderr = true) {
+    const std::string cmd = std::string(SCANPLAN_CLI) + " " + arguments + (with_stderr ? " 2>&1" : " 2>/dev/null");
     FILE* pipe = popen(cmd.c_str(), "r");
     REQUIRE(pipe != nullptr);
     std::string out;
@@ -31,16 +32,8 @@ run_result run(const std::string& arguments) {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
 }
 
-run_result run_stdout(const std::string& arguments) {
-    const std::string cmd = std::string(SCANPLAN_CLI) + " " + arguments + " 2>/dev/null";
-    FILE* pipe = popen(cmd.c_str(), "r");
-    REQUIRE(pipe != nullptr);
-    std::string out;
-    std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-    const int status = pclose(pipe);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+/// stdout only (for JSON).
+run_result run_stdout(const std::string& arguments) { return run(arguments, false); }
 
 } // namespace
 
