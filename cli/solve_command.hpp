@@ -85,7 +85,8 @@ inline int solve_command(int argc, char** argv, const std::atomic<bool>& stop) {
     lp::simplex_solver solver(problem, opt);
     const termination t = solver.solve();
     const auto& st = solver.statistics();
-    const bool has_point = t == termination::optimal || is_limit(t);
+    // A stopped simplex iterate is not a solution: no objective unless optimal.
+    const bool has_point = t == termination::optimal;
     if (a.has("--json")) {
         nlohmann::json j;
         j["status"] = std::string(to_string(t));
