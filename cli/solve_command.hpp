@@ -27,6 +27,13 @@ inline constexpr const char* solve_usage =
     "  --relax         solve the LP relaxation of a model with integer columns\n"
     "  --quiet         no progress log\n";
 
+/// First lines of the text summary: the model and the status.
+inline void print_header(const std::string& path, const lp::lp_problem& problem, termination t) {
+    std::printf("model       %s (%d rows, %d columns, %zu nonzeros)\n", path.c_str(), problem.num_rows(),
+                problem.num_cols(), problem.matrix.nonzeros());
+    std::printf("status      %s\n", std::string(to_string(t)).c_str());
+}
+
 /// Branch-and-cut on a MIP read from MPS; prints the summary or JSON.
 inline int solve_mip(const lp::lp_problem& problem, const std::string& path, const args& a,
                      const std::atomic<bool>& stop) {
@@ -54,9 +61,7 @@ inline int solve_mip(const lp::lp_problem& problem, const std::string& path, con
         j["columns"] = problem.num_cols();
         std::cout << j.dump() << "\n";
     } else {
-        std::printf("model       %s (%d rows, %d columns, %zu nonzeros)\n", path.c_str(), problem.num_rows(),
-                    problem.num_cols(), problem.matrix.nonzeros());
-        std::printf("status      %s\n", std::string(to_string(t)).c_str());
+        print_header(path, problem, t);
         if (has) std::printf("objective   %.12g\n", solver.objective());
         std::printf("bound       %.12g\n", solver.bound());
         if (has) std::printf("gap         %.6f%%\n", 100.0 * solver.gap());
@@ -97,9 +102,7 @@ inline int solve_command(int argc, char** argv, const std::atomic<bool>& stop) {
         j["columns"] = problem.num_cols();
         std::cout << j.dump() << "\n";
     } else {
-        std::printf("model       %s (%d rows, %d columns, %zu nonzeros)\n", path.c_str(), problem.num_rows(),
-                    problem.num_cols(), problem.matrix.nonzeros());
-        std::printf("status      %s\n", std::string(to_string(t)).c_str());
+        print_header(path, problem, t);
         if (has_point) std::printf("objective   %.12g\n", solver.objective());
         std::printf("iterations  %lld (primal %lld, dual %lld, bound flips %lld)\n",
                     static_cast<long long>(st.iterations), static_cast<long long>(st.primal_iterations),

@@ -44,6 +44,31 @@ struct tsp_result {
     double seconds = 0.0;
 };
 
+namespace detail {
+
+/// Reduced costs of edges against the root LP duals: c_e - y_u - y_v minus
+/// the dual of every subtour cut x(delta(S_k)) >= 2 (row n + k) that e crosses.
+struct edge_pricer {
+    int n;
+    std::vector<double> y;
+    std::vector<std::vector<char>> in; ///< in[k][v]: v is in S_k
+
+    edge_pricer(int num_cities, std::vector<double> duals, const std::vector<std::vector<int>>& sets)
+        : n(num_cities), y(std::move(duals)), in(sets.size(), std::vector<char>(num_cities, 0)) {
+        for (std::size_t k = 0; k < sets.size(); ++k)
+            for (int v : sets[k]) in[k][v] = 1;
+    }
+    bool crosses(std::size_t k, int u, int v) const { return in[k][u] != in[k][v]; }
+    double reduced_cost(double cost, int u, int v) const {
+        double rc = cost - y[u] - y[v];
+        for (std::size_t k = 0; k < in.size(); ++k)
+            if (crosses(k, u, v)) rc -= y[n + k];
+        return rc;
+    }
+};
+
+} // namespace detail
+
 /// Exact TSP over n cities with symmetric distances d(i, j) (integral
 /// distances make the pruning one unit stronger; any non-negative costs work).
 template <class Distance>
@@ -132,18 +157,13 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
                 }
             }
             root = lp.objective();
-            // pricing: reduced cost c_e - y_u - y_v - sum_k mu_k [e crosses S_k]
-            const std::vector<double> y = lp.row_duals();
-            std::vector<std::vector<char>> in(sets.size(), std::vector<char>(n, 0));
-            for (std::size_t k = 0; k < sets.size(); ++k)
-                for (int v : sets[k]) in[k][v] = 1;
+            // pricing: edges outside the core with a negative reduced cost
+            const detail::edge_pricer pricer(n, lp.row_duals(), sets);
             std::vector<std::pair<double, std::pair<int, int>>> negative;
             for (int u = 0; u < n; ++u)
                 for (int v = u + 1; v < n; ++v) {
                     if (core_set.count({u, v})) continue;
-                    double rc = d(u, v) - y[u] - y[v];
-                    for (std::size_t k = 0; k < sets.size(); ++k)
-                        if (in[k][u] != in[k][v]) rc -= y[n + k];
+                    const double rc = pricer.reduced_cost(d(u, v), u, v);
                     if (rc < -1e-9 * std::max(1.0, std::abs(d(u, v)))) negative.push_back({rc, {u, v}});
                 }
             if (negative.empty()) break;
@@ -154,7 +174,7 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
                 std::vector<int> rows = {u, v};
                 std::vector<double> vals = {1.0, 1.0};
                 for (std::size_t k = 0; k < sets.size(); ++k)
-                    if (in[k][u] != in[k][v]) {
+                    if (pricer.crosses(k, u, v)) {
                         rows.push_back(n + static_cast<int>(k));
                         vals.push_back(1.0);
                     }
@@ -167,10 +187,7 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
         res.root_bound = root;
         res.cuts = static_cast<int>(sets.size());
         // Reduced costs of the edges left out, for the optimality check below.
-        const std::vector<double> y = lp.row_duals();
-        std::vector<std::vector<char>> in(sets.size(), std::vector<char>(n, 0));
-        for (std::size_t k = 0; k < sets.size(); ++k)
-            for (int v : sets[k]) in[k][v] = 1;
+        const detail::edge_pricer pricer(n, lp.row_duals(), sets);
 
         // --- branch-and-cut on the core -------------------------------------------
         lp::lp_problem q;
@@ -241,10 +258,7 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
         for (int u = 0; u < n; ++u)
             for (int v = u + 1; v < n; ++v) {
                 if (core_set.count({u, v})) continue;
-                double rc = d(u, v) - y[u] - y[v];
-                for (std::size_t k = 0; k < sets.size(); ++k)
-                    if (in[k][u] != in[k][v]) rc -= y[n + k];
-                if (root + rc <= target) needed.push_back({u, v});
+                if (root + pricer.reduced_cost(d(u, v), u, v) <= target) needed.push_back({u, v});
             }
         if (needed.empty()) {
             res.status = termination::optimal;

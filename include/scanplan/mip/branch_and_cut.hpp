@@ -515,7 +515,7 @@ private:
 
     /// Fractional diving: fix the least fractional column to its nearest
     /// integer and resolve, until integral or infeasible. Restores the LP.
-    void dive(int depth) {
+    void dive() {
         const lp::basis saved = lp_->get_basis();
         const std::vector<double> lo0 = cur_lo_, up0 = cur_up_;
         std::vector<double> x = x_;
@@ -542,7 +542,6 @@ private:
         }
         for (int j = 0; j < n_; ++j) set_bounds(j, lo0[j], up0[j]);
         lp_->set_basis(extend(saved));
-        (void)depth;
     }
     bool enforce_lazy_check(const std::vector<double>& x) {
         for (std::size_t s = 0; s < seps_.size(); ++s) {
@@ -724,7 +723,7 @@ private:
             if (opt_.rounding_heuristic) rounding_heuristic();
             user_heuristics(nd.depth);
             if (opt_.dive_every > 0 && (nd.depth == 0 || stats_.nodes % opt_.dive_every == 0)) {
-                dive(nd.depth);
+                dive();
                 if (z >= cutoff()) return outcome::pruned;
             }
             branch_choice bc = choose_branch(z);
