@@ -173,7 +173,7 @@ TEST_CASE("an open tour is a path, and an impossible scene is infeasible with a 
     CHECK(q.status == termination::infeasible);
     CHECK_FALSE(q.reason.empty());
     CHECK(q.standpoints.empty());
-    CHECK_THROWS_AS(scan::solve_plan(g, scan::plan_options{"localsearch"}), scanplan::invalid_argument);
+    CHECK_THROWS_AS(scan::solve_plan(g, scan::plan_options{"anneal"}), scanplan::invalid_argument);
 }
 
 TEST_CASE("OneStep gives the brute-force optimum: fewest standpoints, then the shortest tour") {

@@ -45,13 +45,18 @@ private:
 class parse_error : public error {
 public:
     parse_error(std::string id, const std::string& file, std::size_t line, const std::string& reason)
-        : error("parse_error", std::move(id),
-                file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + reason),
+        : error("parse_error", std::move(id), where(file, line).append(": ").append(reason)),
           file_(file), line_(line) {}
     const std::string& file() const noexcept { return file_; }
     std::size_t line() const noexcept { return line_; }
 
 private:
+    static std::string where(const std::string& file, std::size_t line) { // built by append: no GCC 12 -Wrestrict noise
+        std::string w = file;
+        if (line > 0) w.append(":").append(std::to_string(line));
+        return w;
+    }
+
     std::string file_;
     std::size_t line_;
 };

@@ -18,6 +18,7 @@ enum class termination {
     gap_limit,
     interrupted,
     numerical_error,
+    feasible, ///< a solution without a proof of optimality (a heuristic that finished)
 };
 
 constexpr std::string_view to_string(termination t) noexcept {
@@ -33,6 +34,7 @@ constexpr std::string_view to_string(termination t) noexcept {
     case termination::gap_limit: return "gap_limit";
     case termination::interrupted: return "interrupted";
     case termination::numerical_error: return "numerical_error";
+    case termination::feasible: return "feasible";
     }
     return "unknown";
 }

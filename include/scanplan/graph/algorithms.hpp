@@ -1,5 +1,5 @@
 // Plain-data graph algorithms for the separators: connected components,
-// global and s-t minimum cuts, bridges. Boost.Graph inside, std types outside.
+// global, s-t and vertex minimum cuts, bridges. Boost.Graph inside, std types outside.
 #pragma once
 
 #include "../core/error.hpp"
@@ -159,6 +159,77 @@ inline cut_side min_st_cut(int n, std::span<const weighted_edge> edges, int s, i
     cut_side c{cut_weight(edges, in_side), {}};
     for (int v = 0; v < n; ++v)
         if (in_side[v]) c.side.push_back(v);
+    return c;
+}
+
+/// A minimum-weight vertex separator of s and t: the set C (not holding s
+/// or t) of least weight(C) whose removal leaves no s-t path. Node v costs
+/// weight[v] >= 0; s and t are never cut. Max-flow on the split graph
+/// (v_in -> v_out with capacity weight[v], edges as infinite arcs both ways).
+/// Adjacent s and t cannot be separated: value is infinity, nodes empty.
+struct vertex_cut {
+    double value;
+    std::vector<int> nodes; ///< the separator, ascending
+};
+
+inline vertex_cut min_vertex_cut(int n, std::span<const std::pair<int, int>> edges, std::span<const double> weight,
+                                 int s, int t, const tolerances& tol = {}) {
+    detail::check_node(n, s, "graph::min_vertex_cut");
+    detail::check_node(n, t, "graph::min_vertex_cut");
+    if (s == t) throw invalid_argument("graph.min_cut_terminals", "graph::min_vertex_cut: s and t are the same node");
+    if (static_cast<int>(weight.size()) != n)
+        throw invalid_argument("graph.weights", "graph::min_vertex_cut: one weight per node expected");
+    for (const auto& [u, v] : edges) {
+        detail::check_node(n, u, "graph::min_vertex_cut");
+        detail::check_node(n, v, "graph::min_vertex_cut");
+        if ((u == s && v == t) || (u == t && v == s)) return {std::numeric_limits<double>::infinity(), {}};
+    }
+    detail::flow_graph g(static_cast<std::size_t>(2 * n));
+    double total = 0.0;
+    for (int v = 0; v < n; ++v) {
+        detail::check_weight(weight[v], "graph::min_vertex_cut");
+        total += weight[v];
+    }
+    const double big = 2.0 * total + 1.0; // more than any separator
+    auto add_arc = [&g](int a, int b, double cap) {
+        const auto e = boost::add_edge(a, b, g).first;
+        const auto r = boost::add_edge(b, a, g).first;
+        g[e].capacity = cap;
+        g[r].capacity = 0.0;
+        g[e].reverse = r;
+        g[r].reverse = e;
+    };
+    for (int v = 0; v < n; ++v) add_arc(2 * v, 2 * v + 1, (v == s || v == t) ? big : weight[v]);
+    for (const auto& [u, v] : edges) {
+        if (u == v) continue;
+        add_arc(2 * u + 1, 2 * v, big);
+        add_arc(2 * v + 1, 2 * u, big);
+    }
+    const int source = 2 * s + 1, sink = 2 * t;
+    boost::push_relabel_max_flow(g, static_cast<std::size_t>(source), static_cast<std::size_t>(sink),
+                                 boost::capacity_map(boost::get(&detail::flow_arc::capacity, g))
+                                     .residual_capacity_map(boost::get(&detail::flow_arc::residual, g))
+                                     .reverse_edge_map(boost::get(&detail::flow_arc::reverse, g))
+                                     .vertex_index_map(boost::get(boost::vertex_index, g)));
+    const double saturated = tol.zero * std::max(1.0, total);
+    std::vector<char> reached(static_cast<std::size_t>(2 * n), 0);
+    std::vector<int> queue{source};
+    reached[source] = 1;
+    for (std::size_t head = 0; head < queue.size(); ++head)
+        for (auto [it, end] = boost::out_edges(static_cast<std::size_t>(queue[head]), g); it != end; ++it) {
+            const auto w = static_cast<int>(boost::target(*it, g));
+            if (!reached[w] && w != sink && g[*it].residual > saturated) {
+                reached[w] = 1;
+                queue.push_back(w);
+            }
+        }
+    // The separator: nodes whose in-copy is reached and whose out-copy is not.
+    vertex_cut c{0.0, {}};
+    for (int v = 0; v < n; ++v)
+        if (v != s && v != t && reached[2 * v] && !reached[2 * v + 1]) {
+            c.nodes.push_back(v);
+            c.value += weight[v];
+        }
     return c;
 }
 

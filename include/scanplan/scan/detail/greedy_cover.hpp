@@ -1,0 +1,147 @@
+// A greedy plan for the covering level: cover the rows, connect the chosen
+// standpoints through the registrability graph, then drop the redundant ones.
+#pragma once
+
+#include "network_model.hpp"
+
+#include <algorithm>
+#include <memory>
+#include <numeric>
+#include <span>
+#include <vector>
+
+namespace scanplan::scan::detail {
+
+/// Greedy covering guided by weights (an LP solution, or all ones): picks
+/// the node that covers the most uncovered rows (times 1 + weight, doubled
+/// when it is registrable with a chosen node), joins the components of the
+/// chosen network by shortest paths in the registrability graph, then drops
+/// chosen nodes (lowest weight first) while coverage and connectivity hold.
+/// Returns the chosen nodes ascending, or empty when it finds none.
+/// Connectivity only (redundancy 1); callers check stronger properties.
+inline std::vector<int> greedy_cover(const network_problem& np, std::span<const double> weight) {
+    const int m = np.nodes;
+    auto is_fixed = [&](int v) { return !np.fixed.empty() && np.fixed[v]; };
+    auto is_banned = [&](int v) { return !np.banned.empty() && np.banned[v] && !is_fixed(v); };
+    std::vector<std::vector<int>> rows_of(m), adj(m);
+    for (std::size_t r = 0; r < np.rows.size(); ++r)
+        for (int v : np.rows[r]) rows_of[v].push_back(static_cast<int>(r));
+    for (auto [a, b] : np.registration) adj[a].push_back(b), adj[b].push_back(a);
+    std::vector<int> cover(np.rows.size(), 0), gain(m, 0);
+    std::vector<char> on(m, 0), near(m, 0);
+    for (int v = 0; v < m; ++v) gain[v] = static_cast<int>(rows_of[v].size());
+    int chosen_count = 0;
+    auto choose = [&](int v) {
+        if (on[v]) return;
+        on[v] = 1;
+        ++chosen_count;
+        for (int w : adj[v]) near[w] = 1;
+        for (int r : rows_of[v])
+            if (cover[r]++ == 0)
+                for (int w : np.rows[r]) --gain[w];
+    };
+    for (int v = 0; v < m; ++v)
+        if (is_fixed(v)) choose(v);
+    auto w_of = [&](int v) { return v < static_cast<int>(weight.size()) ? std::clamp(weight[v], 0.0, 1.0) : 1.0; };
+    while (true) {
+        int best = -1;
+        double best_score = 0.0;
+        for (int v = 0; v < m; ++v) {
+            if (on[v] || is_banned(v) || gain[v] <= 0) continue;
+            const double score = gain[v] * (1.0 + w_of(v)) * ((chosen_count == 0 || near[v]) ? 2.0 : 1.0);
+            if (score > best_score) best_score = score, best = v;
+        }
+        if (best < 0) break;
+        choose(best);
+    }
+    for (std::size_t r = 0; r < np.rows.size(); ++r)
+        if (cover[r] == 0) return {}; // a row no allowed node covers
+    // Join the components: shortest path (in nodes) from the first component to any other chosen node.
+    auto component_of_first = [&]() {
+        std::vector<char> seen(m, 0);
+        int s = -1;
+        for (int v = 0; v < m && s < 0; ++v)
+            if (on[v]) s = v;
+        if (s < 0) return seen;
+        std::vector<int> q{s};
+        seen[s] = 1;
+        for (std::size_t h = 0; h < q.size(); ++h)
+            for (int w : adj[q[h]])
+                if (on[w] && !seen[w]) seen[w] = 1, q.push_back(w);
+        return seen;
+    };
+    for (int round = 0; round < m; ++round) {
+        const auto comp = component_of_first();
+        int in_comp = 0;
+        for (int v = 0; v < m; ++v) in_comp += comp[v];
+        if (in_comp == chosen_count) break;
+        std::vector<int> parent(m, -2), q;
+        for (int v = 0; v < m; ++v)
+            if (comp[v]) parent[v] = -1, q.push_back(v);
+        int hit = -1;
+        for (std::size_t h = 0; h < q.size() && hit < 0; ++h)
+            for (int w : adj[q[h]]) {
+                if (parent[w] != -2 || is_banned(w)) continue;
+                parent[w] = q[h];
+                if (on[w]) {
+                    hit = w;
+                    break;
+                }
+                q.push_back(w);
+            }
+        if (hit < 0) return {}; // the chosen nodes cannot be joined
+        for (int v = parent[hit]; v >= 0 && !comp[v]; v = parent[v]) choose(v);
+    }
+    // Drop redundant nodes, lowest weight first.
+    std::vector<int> order;
+    for (int v = 0; v < m; ++v)
+        if (on[v] && !is_fixed(v)) order.push_back(v);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return w_of(a) < w_of(b); });
+    for (int v : order) {
+        bool needed = false;
+        for (int r : rows_of[v])
+            if (cover[r] == 1) {
+                needed = true;
+                break;
+            }
+        if (needed) continue;
+        on[v] = 0;
+        --chosen_count;
+        const auto comp = component_of_first();
+        int in_comp = 0;
+        for (int u = 0; u < m; ++u) in_comp += comp[u];
+        if (in_comp != chosen_count) {
+            on[v] = 1;
+            ++chosen_count;
+            continue;
+        }
+        for (int r : rows_of[v]) --cover[r];
+    }
+    std::vector<int> out;
+    for (int v = 0; v < m; ++v)
+        if (on[v]) out.push_back(v);
+    return out;
+}
+
+/// greedy_cover as a branch-and-cut heuristic for the covering level (node
+/// columns first): proposes the greedy plan of the node LP's x when it has
+/// fewer nodes than the incumbent; runs on the first 50 calls and then every 20th.
+inline mip::heuristic greedy_cover_heuristic(const network_problem& np, int num_columns) {
+    auto calls = std::make_shared<long>(0);
+    return [np, num_columns, calls](const mip::heuristic_context& ctx, std::vector<std::vector<double>>& out) {
+        const long k = (*calls)++;
+        if (k >= 50 && k % 20 != 0) return;
+        const auto chosen = greedy_cover(np, ctx.lp_x.first(static_cast<std::size_t>(np.nodes)));
+        if (chosen.empty()) return;
+        int free_count = 0;
+        for (int v : chosen) free_count += (np.fixed.empty() || !np.fixed[v]) ? 1 : 0;
+        if (!(free_count < ctx.incumbent_value - 0.5)) return;
+        std::vector<double> x(static_cast<std::size_t>(num_columns), 0.0);
+        network_columns c;
+        for (int v = 0; v < np.nodes; ++v) c.x.push_back(v);
+        start_network(x, np, c, chosen);
+        out.push_back(std::move(x));
+    };
+}
+
+} // namespace scanplan::scan::detail

@@ -1,0 +1,25 @@
+// plan_options: what a planner is asked for: method, formulation, redundancy,
+// tour shape, limits, logging and the LocalSearch parameters.
+#pragma once
+
+#include "../core/limits.hpp"
+#include "../core/log.hpp"
+
+#include <string>
+
+namespace scanplan::scan {
+
+struct plan_options {
+    std::string method = "twostep";      ///< twostep, onestep, localsearch or ls+onestep
+    std::string formulation = "default"; ///< default (cuts at fractional points, reductions, heuristics) or paper
+    int redundancy = 1;                  ///< 1 connected, 2 after-pruning-2-edge-connected
+    bool closed_tour = true;
+    limits lim{};
+    logger log{};
+    unsigned seed = 0;                   ///< LocalSearch order and LP perturbation (0: the defaults)
+    int ls_neighbours = 2;               ///< LocalSearch: np, the route neighbours optimized with each standpoint (even)
+    int ls_iterations = 2;               ///< LocalSearch: i, passes over the shuffled standpoints
+    int ls_candidates = 40;              ///< LocalSearch: free candidates per subproblem (nearest to the window)
+};
+
+} // namespace scanplan::scan

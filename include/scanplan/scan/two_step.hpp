@@ -1,0 +1,145 @@
+// TwoStep: the fewest standpoints with a registrable network (set cover with
+// connectivity cuts), then the exact shortest tour over them (graph::solve_tsp).
+#pragma once
+
+#include "../geometry/scene_geometry.hpp"
+#include "../graph/tsp.hpp"
+#include "detail/coverage_rows.hpp"
+#include "detail/dominance.hpp"
+#include "detail/greedy_cover.hpp"
+#include "detail/network_model.hpp"
+#include "detail/plan_assembly.hpp"
+#include "plan.hpp"
+#include "plan_options.hpp"
+
+#include <algorithm>
+#include <string>
+#include <vector>
+
+namespace scanplan::scan {
+
+namespace detail {
+
+inline void check_plan_options(const plan_options& opt) {
+    if (opt.redundancy < 1 || opt.redundancy > 2)
+        throw invalid_argument("scan.redundancy", "redundancy " + std::to_string(opt.redundancy) +
+                                                      " is not supported (1 or 2)");
+    if (opt.formulation != "default" && opt.formulation != "paper")
+        throw invalid_argument("scan.formulation", "unknown formulation '" + opt.formulation + "' (default or paper)");
+}
+
+/// The covering problem of a whole scene over all candidates.
+inline network_problem scene_network(const geometry::scene_geometry& g, const plan_options& opt) {
+    network_problem np;
+    np.nodes = static_cast<int>(g.candidates.size());
+    np.rows = reduced_coverage(g);
+    np.registration = registration_pairs(g);
+    np.fixed.assign(np.nodes, 0);
+    for (int f : g.fixed) np.fixed[f] = 1;
+    np.redundancy = opt.redundancy;
+    np.paper = opt.formulation == "paper";
+    return np;
+}
+
+/// The fewest standpoints (level 1 of TwoStep and OneStep). The default
+/// formulation drops dominated candidates first (redundancy 1; exact for the
+/// count) and adds the greedy heuristic.
+inline level_result fewest_standpoints(const geometry::scene_geometry& g, const plan_options& opt,
+                                       const std::vector<int>& start, const limits& lim) {
+    network_problem np = scene_network(g, opt);
+    mip::heuristic h;
+    if (!np.paper && np.redundancy == 1) {
+        np.banned = dominated_candidates(np.nodes, np.rows, np.registration, g.fixed);
+        np.rows = reduced_rows(std::move(np.rows), np.banned);
+        std::vector<std::pair<int, int>> kept;
+        for (auto [a, b] : np.registration)
+            if (!np.banned[a] && !np.banned[b]) kept.emplace_back(a, b);
+        np.registration = std::move(kept);
+        long dropped = std::count(np.banned.begin(), np.banned.end(), 1);
+        opt.log(log_level::info, "presolve: " + std::to_string(dropped) + " of " + std::to_string(np.nodes) +
+                                     " candidates dominated, " + std::to_string(np.rows.size()) + " coverage rows");
+        h = greedy_cover_heuristic(np, np.nodes);
+    }
+    std::vector<int> s = start;
+    if (!np.banned.empty() && std::any_of(s.begin(), s.end(), [&](int v) { return np.banned[v] != 0; })) s.clear();
+    level_options lo{lim, opt.log, opt.seed};
+    return solve_cover_level(np, s, lo, std::move(h));
+}
+
+} // namespace detail
+
+/// TwoStep. Level 1: min sum x_p s.t. every coverage row is met, the fixed
+/// standpoints are chosen, and the chosen standpoints' registration network
+/// is connected (vertex-cut inequalities, also at fractional points; the
+/// paper formulation: single-commodity flow), with redundancy 2 also edge
+/// variables and the paper's bridge cuts (eq. 15). Level 2: the exact
+/// shortest closed (or open) tour over the chosen standpoints.
+inline plan solve_two_step(const geometry::scene_geometry& g, const plan_options& opt) {
+    detail::check_plan_options(opt);
+    deadline clock(opt.lim);
+    plan out;
+    out.method = "twostep";
+    out.closed_tour = opt.closed_tour;
+    out.redundancy = opt.redundancy;
+    const int n = static_cast<int>(g.candidates.size());
+    if (n == 0) {
+        out.status = termination::infeasible;
+        out.reason = "the scene has no candidate standpoints";
+        return out;
+    }
+    const detail::level_result l1 = detail::fewest_standpoints(g, opt, {}, opt.lim);
+    out.nodes += l1.nodes;
+    out.bound_standpoints = l1.bound;
+    if (!l1.has_solution) {
+        out.status = l1.status;
+        if (l1.status == termination::infeasible)
+            out.reason = "no set of candidates covers every coverable wall with a connected" +
+                         std::string(opt.redundancy == 2 ? ", after-pruning-2-edge-connected" : "") +
+                         " registration network";
+        out.time_s = clock.elapsed_s();
+        return out;
+    }
+    const std::vector<int>& chosen = l1.chosen;
+    out.gap = l1.gap;
+
+    // Level 2: exact tour over the chosen standpoints (a dummy city at distance 0 opens it).
+    const int k = static_cast<int>(chosen.size());
+    const bool open = !opt.closed_tour;
+    const int cities = k + (open ? 1 : 0);
+    auto d = [&](int i, int j) -> double {
+        if (i == j) return 0.0;
+        if (open && (i == k || j == k)) return 0.0;
+        return g.routes(chosen[i], chosen[j]);
+    };
+    for (int i = 0; i < k; ++i)
+        for (int j = i + 1; j < k; ++j)
+            if (!(d(i, j) < geometry::geodesic_routes::unreachable)) {
+                out.status = termination::infeasible;
+                out.reason = "standpoints " + std::to_string(chosen[i]) + " and " + std::to_string(chosen[j]) +
+                             " cannot be reached from each other inside the routable region";
+                out.time_s = clock.elapsed_s();
+                return out;
+            }
+    graph::tsp_options to;
+    to.lim = opt.lim;
+    to.lim.time_limit_s = std::max(0.0, opt.lim.time_limit_s - clock.elapsed_s());
+    to.log = opt.log;
+    const graph::tsp_result r = graph::solve_tsp(cities, d, to);
+    out.nodes += r.nodes;
+    std::vector<int> order = r.tour;
+    if (open) { // rotate so the dummy is last, then drop it
+        const auto it = std::find(order.begin(), order.end(), k);
+        std::rotate(order.begin(), it + 1, order.end());
+        order.pop_back();
+    }
+    for (int& c : order) c = chosen[c];
+    detail::set_route(out, g, std::move(order));
+    out.bound_tour_length = r.bound;
+    out.status = (l1.status == termination::optimal && r.status == termination::optimal) ? termination::optimal
+                 : is_limit(l1.status) ? l1.status : r.status;
+    out.optimal = out.status == termination::optimal;
+    out.time_s = clock.elapsed_s();
+    return out;
+}
+
+} // namespace scanplan::scan
