@@ -48,7 +48,9 @@ scanplan_add_layer(graph DEPENDS scanplan_model Boost::headers)
 include(cmake/scanplan_geometry.cmake) # scanplan::geometry: CGAL, the scene reader
 # scan/ plans over geometry::scene_geometry, which is plain data (no CGAL needed).
 scanplan_add_layer(scan DEPENDS scanplan_graph)
-scanplan_add_layer(scanplan DEPENDS scanplan_io scanplan_graph scanplan_geometry scanplan_scan)
+# gallery/: the art-gallery model (exact visibility from geometry, solved by mip).
+scanplan_add_layer(gallery DEPENDS scanplan_geometry scanplan_mip)
+scanplan_add_layer(scanplan DEPENDS scanplan_io scanplan_graph scanplan_geometry scanplan_scan scanplan_gallery)
 
 # --- install and find_package(scanplan) -------------------------------------
 include(CMakePackageConfigHelpers)

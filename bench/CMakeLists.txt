@@ -1,2 +1,3 @@
 # Benchmarks (built with -DSCANPLAN_BUILD_BENCH=ON).
 add_subdirectory(geometry)
+add_subdirectory(plan)

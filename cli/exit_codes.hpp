@@ -7,7 +7,7 @@
 namespace scanplan::cli {
 
 enum exit_code : int {
-    exit_ok = 0,          ///< solved (optimal)
+    exit_ok = 0,          ///< solved (optimal, or a heuristic such as LocalSearch finished)
     exit_internal = 1,    ///< internal or numerical failure
     exit_bad_input = 2,   ///< unreadable file, malformed input, bad flags
     exit_infeasible = 3,  ///< the model has no solution
@@ -17,7 +17,8 @@ enum exit_code : int {
 
 inline int exit_code_for(termination t) {
     switch (t) {
-    case termination::optimal: return exit_ok;
+    case termination::optimal:
+    case termination::feasible: return exit_ok;
     case termination::infeasible: return exit_infeasible;
     case termination::unbounded:
     case termination::infeasible_or_unbounded: return exit_unbounded;

@@ -120,10 +120,32 @@ inline int inspect_command(int argc, char** argv, const std::atomic<bool>& stop)
     opt.threads = static_cast<unsigned>(a.number("--threads", 0));
     opt.routes = !a.has("--no-routes");
     opt.stop = &stop;
-    const geometry::scene_geometry g = geometry::compute_scene_geometry(scene.description, opt);
+    const auto registrability = detail::registrability_flags(a, scene.description.parameters);
+    const geometry::scene_geometry g = [&] {
+        try {
+            return geometry::compute_scene_geometry(scene.description, opt, registrability);
+        } catch (const invalid_argument& e) {
+            // The same id, with the file named (the geometry layer does not know it).
+            const std::string id = e.id().substr(std::string("scanplan.invalid_argument.").size());
+            const std::string what = e.what();
+            throw invalid_argument(id, scene.file + ": " + what.substr(what.find("] ") + 2));
+        }
+    }();
     if (g.interrupted) {
         std::cerr << "scanplan: inspect interrupted\n";
         return exit_stopped;
+    }
+    if (g.candidates.empty()) {
+        // Nothing to plan from: say why rather than report an empty geometry.
+        const auto& p = g.parameters;
+        throw invalid_argument("scene.no_candidates",
+                               scene.file + ": no candidate standpoint: " +
+                                   (g.candidate_region.empty()
+                                        ? std::string("the restricted areas cover all of P")
+                                        : "no point of the grid (grid_size " + std::to_string(p.grid_size) +
+                                              " m) lies inside P, outside the restricted areas and at least clearance " +
+                                              std::to_string(p.clearance) + " m from the walls") +
+                                   ", and the scene has no fixed standpoint");
     }
     std::vector<std::string> warnings = scene.warnings;
     warnings.insert(warnings.end(), g.warnings.begin(), g.warnings.end());

@@ -5,6 +5,7 @@
 
 #include "args.hpp"
 #include "exit_codes.hpp"
+#include "model_export.hpp"
 #include "scene_flags.hpp"
 
 #include <scanplan/core/status.hpp>
@@ -37,14 +38,18 @@ inline const std::string plan_usage = std::string(
     "  --method M      twostep (default) | onestep | localsearch | ls+onestep\n"
     "  --formulation F default | paper\n"
     "  --time-limit S  stop the solve after S seconds with the best plan so far\n"
-    "  --seed N        seed of the randomised parts (local search)\n") +
+    "  --seed N        seed of the randomised parts (local search)\n"
+    "  --ls-neighbours NP  local search: route neighbours re-planned with each standpoint (even, default 2)\n"
+    "  --ls-iterations I   local search: passes over the standpoints (default 2)\n"
+    "  --ls-candidates C   local search: free candidates per subproblem (default 40)\n") +
     detail::parameter_flags_usage + std::string(
     "  --threads N     visibility threads (default: all)\n"
     "  -o FILE         write the plan GeoJSON (written also for infeasible scenes)\n"
     "  --svg FILE      draw the plan: route, registration network, numbered standpoints\n"
     "  --json          print the plan's summary object as JSON instead of the text report\n"
-    "  --quiet         no progress or solver log on stderr\n"
-    "exit codes: 0 optimal, 3 infeasible, 5 stopped by a limit or Ctrl-C (the best plan\n"
+    "  --quiet         no progress or solver log on stderr\n") +
+    detail::model_export_usage + std::string(
+    "exit codes: 0 optimal (or local search finished), 3 infeasible, 5 stopped by a limit or Ctrl-C (the best plan\n"
     "  is still written, optimal false), 2 bad input, 1 internal error\n");
 
 namespace detail {
@@ -59,7 +64,9 @@ inline bool is_one_of(const std::string& v, std::initializer_list<std::string_vi
 
 inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
     args a(argc, argv, 2,
-           detail::with(detail::parameter_flags(), {"--method", "--formulation", "--time-limit", "--seed", "-o", "--svg", "--threads"}),
+           detail::with(detail::with(detail::parameter_flags(), {"--method", "--formulation", "--time-limit", "--seed", "-o", "--svg", "--threads",
+                                                    "--ls-neighbours", "--ls-iterations", "--ls-candidates"}),
+                        detail::model_export_flags()),
            detail::with(detail::parameter_switches(), {"--json", "--quiet", "--help"}));
     if (a.has("--help")) {
         std::cout << plan_usage;
@@ -98,7 +105,7 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
     gopt.threads = static_cast<unsigned>(threads);
     gopt.stop = &stop;
     if (!quiet) std::fprintf(stderr, "scanplan: computing the geometry of %s ...\n", file.c_str());
-    const geometry::scene_geometry g = geometry::compute_scene_geometry(scene.description, gopt);
+    const geometry::scene_geometry g = geometry::compute_scene_geometry(scene.description, gopt, detail::registrability_flags(a, scene.description.parameters));
     if (g.interrupted) {
         std::cerr << "scanplan: plan interrupted while computing the geometry; nothing written\n";
         return exit_stopped;
@@ -119,7 +126,18 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
     if (!quiet) opt.log.sink = [](std::string_view line) { std::cerr << line << '\n'; };
     opt.seed = static_cast<unsigned>(seed);
     opt.formulation = formulation;
-    scan::plan p = scan::solve_plan(g, opt);
+    auto whole = [&](const char* flag, int fallback, int least) {
+        const double v = a.number(flag, fallback);
+        if (v != std::floor(v) || v < least || v > 1e6)
+            throw args::usage(std::string("flag ").append(flag).append(" expects an integer >= ").append(std::to_string(least)));
+        return static_cast<int>(v);
+    };
+    opt.ls_neighbours = whole("--ls-neighbours", opt.ls_neighbours, 0);
+    if (opt.ls_neighbours % 2 != 0) throw args::usage("flag --ls-neighbours expects an even number");
+    opt.ls_iterations = whole("--ls-iterations", opt.ls_iterations, 1);
+    opt.ls_candidates = whole("--ls-candidates", opt.ls_candidates, 0);
+    if (detail::export_models(a, file, g, opt, quiet)) return exit_ok;
+    scan::plan p = a.has("--import-solution") ? detail::imported_plan(a, g, opt) : scan::solve_plan(g, opt);
     if (p.method.empty()) p.method = method;
     if (is_limit(p.status)) p.optimal = false;
 
@@ -185,7 +203,7 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
         std::printf("time           %.2f s solve, %.2f s geometry, %lld nodes\n", p.time_s, g.seconds.total, p.nodes);
         for (const auto& w : written) std::printf("written        %s\n", w.c_str());
     }
-    if (p.status == termination::optimal) return exit_ok;
+    if (p.status == termination::optimal || p.status == termination::feasible) return exit_ok;
     if (infeasible) return exit_infeasible;
     if (is_limit(p.status)) return exit_stopped;
     return exit_code_for(p.status);

@@ -1,9 +1,10 @@
-// The spec's scene parameter flags (--grid-size ... --observe-floor), shared by
-// the commands that read a scene (inspect, plan): flag lists, parsing, JSON.
+// The spec's scene parameter flags (--grid-size ... --observe-floor) and the
+// registrability rule flags, shared by inspect and plan: lists, parsing, JSON.
 #pragma once
 
 #include "args.hpp"
 
+#include <scanplan/geometry/registrability.hpp>
 #include <scanplan/geometry/scene_parameters.hpp>
 
 #include <nlohmann/json.hpp>
@@ -11,13 +12,15 @@
 #include <cmath>
 #include <set>
 #include <string>
+#include <variant>
 
 namespace scanplan::cli::detail {
 
 /// The parameter flags that take a value.
 inline std::set<std::string> parameter_flags() {
     return {"--grid-size", "--min-range", "--max-range", "--max-incidence", "--min-wall-overlap",
-            "--min-floor-overlap", "--clearance", "--redundancy", "--tour"};
+            "--min-floor-overlap", "--clearance", "--redundancy", "--tour", "--registrability",
+            "--min-normal-eigenvalue"};
 }
 
 /// The parameter flags without a value.
@@ -32,7 +35,38 @@ inline std::set<std::string> with(std::set<std::string> base, const std::set<std
 inline constexpr const char* parameter_flags_usage =
     "  --grid-size G --min-range D --max-range D --max-incidence DEG --min-wall-overlap L\n"
     "  --min-floor-overlap A --clearance C --redundancy K --tour closed|open --observe-floor\n"
-    "                  override the scene's parameters\n";
+    "                  override the scene's parameters\n"
+    "  --registrability overlap|normals --min-normal-eigenvalue M\n"
+    "                  registrability rule: overlap (the spec's, default) or normals, which\n"
+    "                  also needs lambda_min(normal scatter) >= M m (default M = 0.1 L_min)\n";
+
+/// The registrability rule chosen by the flags (a metric chosen at run time).
+struct flag_registrability {
+    std::variant<geometry::overlap_threshold_metric, geometry::normal_distribution_metric> metric;
+    bool registrable(const geometry::pair_observations& o) const {
+        return std::visit([&](const auto& m) { return static_cast<bool>(m.registrable(o)); }, metric);
+    }
+    double weight(const geometry::pair_observations& o) const {
+        return std::visit([&](const auto& m) { return static_cast<double>(m.weight(o)); }, metric);
+    }
+};
+static_assert(geometry::registrability_metric<flag_registrability>);
+
+/// --registrability overlap|normals and --min-normal-eigenvalue over the
+/// parameters in force (after apply_parameter_flags, which checks them early).
+inline flag_registrability registrability_flags(const args& a, const geometry::scene_parameters& p) {
+    const std::string rule = a.get("--registrability").value_or("overlap");
+    if (rule == "overlap") {
+        if (a.has("--min-normal-eigenvalue"))
+            throw args::usage("flag --min-normal-eigenvalue needs --registrability normals");
+        return {geometry::overlap_threshold_metric::from(p)};
+    }
+    if (rule != "normals") throw args::usage("flag --registrability expects overlap or normals, got '" + rule + "'");
+    auto m = geometry::normal_distribution_metric::from(p);
+    m.min_eigenvalue = a.number("--min-normal-eigenvalue", m.min_eigenvalue);
+    if (m.min_eigenvalue < 0) throw args::usage("flag --min-normal-eigenvalue must not be negative");
+    return {m};
+}
 
 /// Applies the parameter flags over the scene's parameters.
 inline void apply_parameter_flags(const args& a, geometry::scene_parameters& p) {
@@ -51,6 +85,7 @@ inline void apply_parameter_flags(const args& a, geometry::scene_parameters& p) 
     if (auto t = a.get("--tour")) p.tour = *t;
     if (a.has("--observe-floor")) p.observe_floor = true;
     if (auto why = geometry::check(p); !why.empty()) throw args::usage("bad parameter: " + why);
+    (void)registrability_flags(a, p); // usage errors of the rule flags now, before any work
 }
 
 /// Every parameter in force, under the spec's JSON names.

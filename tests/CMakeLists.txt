@@ -18,3 +18,9 @@ endif()
 doctest_discover_tests(scanplan_tests ADD_LABELS 1)
 
 add_subdirectory(geometry)
+
+# libFuzzer targets for the readers (clang only; scripts/fuzz.sh builds and runs them).
+option(SCANPLAN_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
+if(SCANPLAN_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

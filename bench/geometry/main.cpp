@@ -1,5 +1,6 @@
 // bench/geometry: seconds per scene and per stage of the geometry pipeline
 // (polygon, candidates, visibility, segments, overlaps, routing) on the shipped scenes.
+// --normals: the wall-normal registrability rule instead of the spec's overlap rule.
 #include <scanplan/geometry.hpp>
 #include <scanplan/io/scene.hpp>
 
@@ -13,8 +14,10 @@
 int main(int argc, char** argv) {
     std::vector<std::string> files;
     unsigned threads = 0;
+    bool normals = false;
     for (int k = 1; k < argc; ++k) {
         if (std::strcmp(argv[k], "--threads") == 0 && k + 1 < argc) threads = static_cast<unsigned>(std::stoul(argv[++k]));
+        else if (std::strcmp(argv[k], "--normals") == 0) normals = true;
         else files.emplace_back(argv[k]);
     }
     if (files.empty()) {
@@ -22,18 +25,22 @@ int main(int argc, char** argv) {
             if (e.path().extension() == ".geojson") files.push_back(e.path().string());
         std::sort(files.begin(), files.end());
     }
-    std::printf("%-16s %6s %7s %8s %8s %8s %8s %8s %8s %8s\n", "scene", "cands", "segms", "polygon", "grid", "visib",
-                "segments", "overlaps", "routing", "total");
+    std::printf("%-16s %6s %7s %8s %8s %8s %8s %8s %8s %8s %8s %8s\n", "scene", "cands", "segms", "edges", "polygon", "grid",
+                "visib", "segments", "overlaps", "registr", "routing", "total");
     for (const auto& f : files) {
         try {
             const auto s = scanplan::io::read_scene(f);
             scanplan::geometry::geometry_options opt;
             opt.threads = threads;
-            const auto g = scanplan::geometry::compute_scene_geometry(s.description, opt);
+            const auto g = normals ? scanplan::geometry::compute_scene_geometry(
+                                         s.description, opt,
+                                         scanplan::geometry::normal_distribution_metric::from(s.description.parameters))
+                                   : scanplan::geometry::compute_scene_geometry(s.description, opt);
             const auto& t = g.seconds;
-            std::printf("%-16s %6zu %7zu %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f\n",
-                        std::filesystem::path(f).stem().string().c_str(), g.candidates.size(), g.segments.size(), t.polygon,
-                        t.candidates, t.visibility, t.segments, t.overlaps + t.registrability, t.routing, t.total);
+            std::printf("%-16s %6zu %7zu %8zu %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f %8.2f\n",
+                        std::filesystem::path(f).stem().string().c_str(), g.candidates.size(), g.segments.size(),
+                        g.registrability.size(), t.polygon, t.candidates, t.visibility, t.segments, t.overlaps,
+                        t.registrability, t.routing, t.total);
             std::fflush(stdout);
         } catch (const std::exception& e) {
             std::printf("%-16s error: %s\n", f.c_str(), e.what());

@@ -5,4 +5,5 @@
 #include "io/lp_format.hpp"
 #include "io/mps.hpp"
 #include "io/tsplib.hpp"
+#include "io/agplib.hpp"
 // Later io headers (tsplib, scene) are added here.

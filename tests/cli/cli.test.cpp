@@ -7,29 +7,24 @@
 #include <nlohmann/json.hpp>
 
 #include "../support/known_answers.hpp"
+#include "../support/run_process.hpp"
 
 #include <array>
 #include <cstdio>
+#include <fstream>
 #include <string>
-#include <sys/wait.h>
 
 namespace {
 
 struct run_result {
     int exit_code;
-    std::string out; ///< stdout and stderr together
+    std::string out; ///< stdout, then stderr when asked for
 };
 
-/// Runs the scanplan program; `with_stderr` merges stderr into `out`, else drops it.
+/// Runs the scanplan program; `with_stderr` appends stderr to `out`, else drops it.
 run_result run(const std::string& arguments, bool with_stderr = true) {
-    const std::string cmd = std::string(SCANPLAN_CLI) + " " + arguments + (with_stderr ? " 2>&1" : " 2>/dev/null");
-    FILE* pipe = popen(cmd.c_str(), "r");
-    REQUIRE(pipe != nullptr);
-    std::string out;
-    std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), buf.size(), pipe)) out += buf.data();
-    const int status = pclose(pipe);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+    const auto r = scanplan::test::run_process(std::string(SCANPLAN_CLI) + " " + arguments);
+    return {r.exit_code, with_stderr ? r.out + r.err : r.out};
 }
 
 /// stdout only (for JSON).
@@ -177,10 +172,45 @@ TEST_CASE("scanplan plan on the bundled scene writes a plan file of the spec") {
     CHECK(plan["summary"]["tour_length"].get<double>() == doctest::Approx(summary["tour_length"].get<double>()));
 }
 
-TEST_CASE("scanplan plan refuses methods it does not have") {
-    const auto r = run("plan --method localsearch --quiet");
-    CHECK(r.exit_code == 2);
-    CHECK(r.out.find("localsearch") != std::string::npos);
+TEST_CASE("Ctrl-C during a long OneStep solve: a clean stop within a second and a complete plan file") {
+    // OneStep on waterloo_c spends minutes in its root LP; SIGINT comes 6 s in.
+    const std::string plan_path = "/tmp/scanplan_cli_interrupted.geojson";
+    std::remove(plan_path.c_str());
+    const std::string cmd = std::string(SCANPLAN_CLI) + " plan " + scanplan::test::data_path("scenes/waterloo_c.geojson") +
+                            " --method onestep --quiet -o " + plan_path +
+                            " >/dev/null 2>&1 & pid=$!; sleep 6; t0=$(date +%s%N); kill -INT $pid; wait $pid; rc=$?;"
+                            " t1=$(date +%s%N); echo \"$rc $(( (t1 - t0) / 1000000 ))\"";
+    const auto r = scanplan::test::run_process("sh -c '" + cmd + "'");
+    int rc = -1;
+    long ms = -1;
+    REQUIRE(std::sscanf(r.out.c_str(), "%d %ld", &rc, &ms) == 2);
+    CHECK(rc == 5);
+    MESSAGE("stopped " << ms << " ms after SIGINT");
+    CHECK(ms < 1500);
+    std::ifstream in(plan_path);
+    REQUIRE(in.good());
+    const auto plan = nlohmann::json::parse(in); // complete: it parses
+    const auto& summary = plan["summary"];
+    CHECK(summary["optimal"] == false);
+    CHECK(summary["status"] == "interrupted");
+    int standpoints = 0;
+    for (const auto& f : plan["features"])
+        if (f["properties"]["role"] == "standpoint") ++standpoints;
+    CHECK(standpoints == summary["standpoints"].get<int>());
+    CHECK(standpoints > 0);
+    std::remove(plan_path.c_str());
+}
+
+TEST_CASE("scanplan plan --method localsearch plans the bundled scene; an unknown method is refused") {
+    const auto r = run_stdout("plan --method localsearch --json --quiet");
+    REQUIRE(r.exit_code == 0);
+    const auto summary = nlohmann::json::parse(r.out);
+    CHECK(summary["method"] == "localsearch");
+    CHECK(summary["optimal"] == false);
+    CHECK(summary["standpoints"].get<int>() >= 1);
+    const auto bad = run("plan --method anneal --quiet");
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.out.find("anneal") != std::string::npos);
 }
 #endif
 

@@ -5,6 +5,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/independent_checks.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -255,23 +257,30 @@ TEST_CASE("a candidate on a reflex vertex of an L-shaped room sees all of it") {
 
 TEST_CASE("registrability metric concept and graph") {
     struct archetype {
+        bool registrable(const g::pair_observations& o) const { return o.overlap.distance < 3; }
+        double weight(const g::pair_observations& o) const { return o.overlap.distance; }
+    };
+    struct old_style { // the former signature, on pair_overlap, no longer models the concept
         bool registrable(const g::pair_overlap& o) const { return o.distance < 3; }
         double weight(const g::pair_overlap& o) const { return o.distance; }
     };
     static_assert(g::registrability_metric<archetype>);
+    static_assert(!g::registrability_metric<old_style>);
     static_assert(!g::registrability_metric<int>);
     std::vector<g::pair_overlap> pairs{{0, 1, 30, 30, 2}, {0, 2, 30, 5, 4}, {1, 2, 5, 30, 1}};
-    const auto def = g::registrability_graph(pairs, g::overlap_threshold_metric{20, 20});
+    const std::vector<g::point> candidates{{0, 0}, {2, 0}, {3, 0}};
+    const auto def = g::registrability_graph(pairs, candidates, {}, {}, g::overlap_threshold_metric{20, 20});
     REQUIRE(def.size() == 1);
     CHECK(def[0].p == 0);
     CHECK(def[0].q == 1);
-    CHECK(g::registrability_graph(pairs, archetype{}).size() == 2);
+    CHECK(def[0].weight == 30);
+    CHECK(g::registrability_graph(pairs, candidates, {}, {}, archetype{}).size() == 2);
 }
 
 TEST_CASE("a custom registrability metric through the pipeline") {
     struct distance_metric {
-        bool registrable(const g::pair_overlap& o) const { return o.distance <= 3; }
-        double weight(const g::pair_overlap& o) const { return 1 / (1 + o.distance); }
+        bool registrable(const g::pair_observations& o) const { return g::distance(o.p_position, o.q_position) <= 3; }
+        double weight(const g::pair_observations& o) const { return 1 / (1 + o.overlap.distance); }
     };
     static_assert(g::registrability_metric<distance_metric>);
     auto s = room(10, 10);
@@ -328,7 +337,7 @@ std::string error_id(const std::string& text) {
 TEST_CASE("scene reader: roles and observe flags and parameters") {
     const auto s = scanplan::io::parse_scene(collection(
         {feature("boundary", poly(square), R"(,"observe":true)"), feature("obstacle", poly("[[[10,10],[20,10],[20,20],[10,20],[10,10]]]")),
-         feature("restricted", poly("[[[50,50],[60,50],[60,60],[50,60]]]")), feature("fixed", R"({"type":"Point","coordinates":[30,30]})")},
+         feature("restricted", poly("[[[50,50],[60,50],[60,60],[50,60],[50,50]]]")), feature("fixed", R"({"type":"Point","coordinates":[30,30]})")},
         R"(,"parameters":{"grid_size":4,"max_range":30,"tour":"open"})"));
     CHECK(s.description.boundary.observe);
     REQUIRE(s.description.obstacles.size() == 1);
@@ -398,26 +407,7 @@ struct sampling_check {
     long rows = 0, row_entries = 0, row_mismatches = 0;
 };
 
-bool sees(const g::scene_geometry& geo, g::point p, int wall_id, double t) {
-    const auto& w = geo.walls[wall_id];
-    const auto& par = geo.parameters;
-    const g::point u = (1.0 / w.length) * (w.b - w.a);
-    const g::point r = w.a + t * u;
-    const double d = g::cross(u, p - w.a);
-    if (!(d > 0)) return false;
-    const double dist = g::distance(p, r);
-    if (dist < par.min_range || dist > par.max_range) return false;
-    if (std::abs(g::dot(r - p, u)) > d * std::tan(par.max_incidence_deg * std::numbers::pi / 180)) return false;
-    auto sign = [](double v) { return (v > 0) - (v < 0); };
-    for (std::size_t k = 0; k < geo.walls.size(); ++k) {
-        if (static_cast<int>(k) == wall_id) continue;
-        const auto& e = geo.walls[k];
-        const int o1 = sign(g::cross(r - p, e.a - p)), o2 = sign(g::cross(r - p, e.b - p));
-        const int o3 = sign(g::cross(e.b - e.a, p - e.a)), o4 = sign(g::cross(e.b - e.a, r - e.a));
-        if (o1 * o2 < 0 && o3 * o4 < 0) return false; // the open segment p-r crosses wall k
-    }
-    return true;
-}
+using scanplan::test_support::ray_sees;
 
 sampling_check check_by_sampling(const g::scene_geometry& geo, double h, int row_stride) {
     sampling_check c;
@@ -433,7 +423,7 @@ sampling_check check_by_sampling(const g::scene_geometry& geo, double h, int row
             const bool want_row = (k++ % row_stride) == 0;
             std::vector<int> obs;
             for (std::size_t p = 0; p < geo.candidates.size(); ++p)
-                if (sees(geo, geo.candidates[p], static_cast<int>(w), t)) {
+                if (ray_sees(geo, geo.candidates[p], static_cast<int>(w), t)) {
                     obs.push_back(static_cast<int>(p));
                     if (!want_row) break;
                 }
@@ -501,14 +491,14 @@ TEST_SUITE("long") {
         const auto geo = load("delft_oldtown");
         long seen = 0;
         for (const auto& u : geo.uncoverable)
-            for (std::size_t p = 0; p < geo.candidates.size(); ++p) seen += sees(geo, geo.candidates[p], u.wall, 0.5 * (u.t0 + u.t1));
+            for (std::size_t p = 0; p < geo.candidates.size(); ++p) seen += ray_sees(geo, geo.candidates[p], u.wall, 0.5 * (u.t0 + u.t1));
         CHECK(seen == 0);
         long entries = 0, mismatches = 0;
         for (std::size_t k = 0; k < geo.segments.size(); k += 97) {
             const auto& s = geo.segments[k];
             std::vector<int> obs;
             for (std::size_t p = 0; p < geo.candidates.size(); ++p)
-                if (sees(geo, geo.candidates[p], s.wall, 0.5 * (s.t0 + s.t1))) obs.push_back(static_cast<int>(p));
+                if (ray_sees(geo, geo.candidates[p], s.wall, 0.5 * (s.t0 + s.t1))) obs.push_back(static_cast<int>(p));
             std::vector<int> diff;
             std::set_symmetric_difference(obs.begin(), obs.end(), s.observers.begin(), s.observers.end(), std::back_inserter(diff));
             entries += static_cast<long>(s.observers.size());

@@ -5,6 +5,7 @@
 #include <scanplan/graph/algorithms.hpp>
 
 #include <algorithm>
+#include <limits>
 #include <utility>
 #include <vector>
 
@@ -142,4 +143,28 @@ TEST_CASE("graph minimum cuts agree with enumeration of all shores on random gra
         CHECK(c.side.front() == 0);
         CHECK(std::find(c.side.begin(), c.side.end(), t) == c.side.end());
     }
+}
+
+TEST_CASE("graph minimum vertex cut: a diamond and a ladder, by hand") {
+    // Diamond 0-1-3, 0-2-3: separating 0 from 3 needs both 1 and 2.
+    const std::vector<std::pair<int, int>> diamond = {{0, 1}, {0, 2}, {1, 3}, {2, 3}};
+    const std::vector<double> w1 = {5.0, 0.3, 0.4, 5.0};
+    const auto c1 = graph::min_vertex_cut(4, diamond, w1, 0, 3);
+    CHECK(c1.value == doctest::Approx(0.7));
+    CHECK(c1.nodes == std::vector<int>{1, 2});
+    // Adjacent terminals cannot be separated.
+    const auto c2 = graph::min_vertex_cut(4, diamond, w1, 0, 1);
+    CHECK(c2.value == std::numeric_limits<double>::infinity());
+    CHECK(c2.nodes.empty());
+    // Path 0-1-2-3-4 with a bypass 1-3: the cheapest separator is {1} or {3}, never {2}.
+    const std::vector<std::pair<int, int>> path = {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {1, 3}};
+    const std::vector<double> w2 = {0.0, 0.9, 0.1, 0.6, 0.0};
+    const auto c3 = graph::min_vertex_cut(5, path, w2, 0, 4);
+    CHECK(c3.value == doctest::Approx(0.6));
+    CHECK(c3.nodes == std::vector<int>{3});
+    // Terminal weights do not count and terminals are never cut.
+    const std::vector<double> w3 = {0.0, 0.9, 0.1, 0.95, 0.0};
+    const auto c4 = graph::min_vertex_cut(5, path, w3, 0, 4);
+    CHECK(c4.value == doctest::Approx(0.9));
+    CHECK(c4.nodes == std::vector<int>{1});
 }

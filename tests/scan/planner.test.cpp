@@ -2,45 +2,21 @@
 // against brute force: fewest standpoints, connectivity, redundancy, tour.
 #include <doctest/doctest.h>
 
+#include "../support/grid_scene.hpp"
+
 #include <scanplan/scan/planner.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <random>
+#include <string>
 
 using namespace scanplan;
 
 namespace {
 
-/// Candidates on a 4 x 3 grid (1 m apart); registrability between grid
-/// neighbours (and diagonals when `diagonals`); walls as coverage rows.
-geometry::scene_geometry grid_scene(const std::vector<std::vector<int>>& rows, bool diagonals) {
-    geometry::scene_geometry g;
-    const int w = 4, h = 3;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) g.candidates.push_back({double(x), double(y)});
-    const int n = w * h;
-    for (int a = 0; a < n; ++a)
-        for (int b = a + 1; b < n; ++b) {
-            const double dx = std::abs(g.candidates[a].x - g.candidates[b].x),
-                         dy = std::abs(g.candidates[a].y - g.candidates[b].y);
-            if (dx + dy == 1 || (diagonals && dx == 1 && dy == 1)) g.registrability.push_back({a, b, 1.0, 25.0, 30.0});
-        }
-    for (const auto& r : rows) {
-        geometry::wall_segment s;
-        s.observers = r;
-        s.length = 1.0;
-        g.segments.push_back(s);
-    }
-    g.routes.candidates = g.candidates;
-    g.routes.distance.assign(static_cast<std::size_t>(n * n), 0.0);
-    g.routes.last_corner.assign(static_cast<std::size_t>(n * n), -1);
-    for (int a = 0; a < n; ++a)
-        for (int b = 0; b < n; ++b)
-            g.routes.distance[a * n + b] = std::hypot(g.candidates[a].x - g.candidates[b].x,
-                                                      g.candidates[a].y - g.candidates[b].y);
-    return g;
-}
+using scanplan::test::grid_scene;
 
 bool connected(const geometry::scene_geometry& g, const std::vector<int>& chosen) {
     if (chosen.size() <= 1) return true;
@@ -197,5 +173,107 @@ TEST_CASE("OneStep gives the brute-force optimum: fewest standpoints, then the s
         const scan::plan two = scan::solve_plan(g, scan::plan_options{});
         CHECK(p.standpoints.size() <= two.standpoints.size());
         CHECK(p.tour_length <= two.tour_length + 1e-9);
+    }
+}
+
+TEST_CASE("the paper formulation (flow connectivity, lazy subtours) gives the same optima") {
+    for (const auto& rows : std::vector<std::vector<std::vector<int>>>{{{0}, {3}, {8}, {11}, {5, 6}},
+                                                                        {{0, 4}, {3, 7}, {9, 10}, {1, 2, 6}}}) {
+        const auto g = grid_scene(rows, true);
+        const auto [k, tour] = brute_force(g);
+        for (const char* method : {"twostep", "onestep"}) {
+            scan::plan_options paper;
+            paper.method = method;
+            paper.formulation = "paper";
+            const scan::plan p = scan::solve_plan(g, paper);
+            REQUIRE(p.status == termination::optimal);
+            CHECK(static_cast<int>(p.standpoints.size()) == k);
+            std::vector<int> chosen = p.standpoints;
+            std::sort(chosen.begin(), chosen.end());
+            CHECK(covers(g, chosen));
+            CHECK(connected(g, chosen));
+            if (std::string(method) == "onestep") CHECK(p.tour_length == doctest::Approx(tour));
+        }
+    }
+}
+
+TEST_CASE("LocalSearch: a valid plan, never longer than TwoStep's; LS+OneStep reaches OneStep's optimum") {
+    for (bool closed : {true, false}) {
+        const auto g = grid_scene({{0}, {3}, {8}, {11}, {5, 6}}, true);
+        scan::plan_options two;
+        two.closed_tour = closed;
+        const scan::plan t = scan::solve_plan(g, two);
+        scan::plan_options ls = two;
+        ls.method = "localsearch";
+        ls.seed = 7;
+        const scan::plan l = scan::solve_plan(g, ls);
+        CHECK(l.status == termination::feasible);
+        CHECK_FALSE(l.optimal);
+        std::vector<int> chosen = l.standpoints;
+        std::sort(chosen.begin(), chosen.end());
+        CHECK(std::adjacent_find(chosen.begin(), chosen.end()) == chosen.end());
+        CHECK(covers(g, chosen));
+        CHECK(connected(g, chosen));
+        CHECK(l.standpoints.size() <= t.standpoints.size());
+        CHECK(l.tour_length <= t.tour_length + 1e-9);
+        double len = 0;
+        for (std::size_t s = 0; s + 1 < l.standpoints.size(); ++s) len += g.routes(l.standpoints[s], l.standpoints[s + 1]);
+        if (closed && l.standpoints.size() > 1) len += g.routes(l.standpoints.back(), l.standpoints.front());
+        CHECK(l.tour_length == doctest::Approx(len));
+        scan::plan_options both = two;
+        both.method = "ls+onestep";
+        const scan::plan o = scan::solve_plan(g, both);
+        scan::plan_options one = two;
+        one.method = "onestep";
+        const scan::plan p = scan::solve_plan(g, one);
+        REQUIRE(o.status == termination::optimal);
+        CHECK(o.optimal);
+        CHECK(o.standpoints.size() == p.standpoints.size());
+        CHECK(o.tour_length == doctest::Approx(p.tour_length));
+        CHECK(o.tour_length <= l.tour_length + 1e-9);
+    }
+}
+
+TEST_CASE("dominance presolve keeps the optimum: a candidate that sees less than a neighbour") {
+    // Rows seen by 1 alone and by {1, 2}: 2 is dominated by 1 only if N[2] is within N[1].
+    const auto g = grid_scene({{1}, {1, 2}, {10}}, false);
+    const auto [k, tour] = brute_force(g);
+    const scan::plan p = scan::solve_plan(g, scan::plan_options{});
+    REQUIRE(p.status == termination::optimal);
+    CHECK(static_cast<int>(p.standpoints.size()) == k);
+    std::vector<int> chosen = p.standpoints;
+    std::sort(chosen.begin(), chosen.end());
+    CHECK(covers(g, chosen));
+    CHECK(connected(g, chosen));
+    scan::plan_options paper;
+    paper.formulation = "paper";
+    CHECK(scan::solve_plan(g, paper).standpoints.size() == p.standpoints.size());
+}
+
+TEST_CASE("TwoStep's count equals brute force on random covering instances (dominance presolve, vertex cuts)") {
+    std::mt19937 rng(12345);
+    for (int instance = 0; instance < 25; ++instance) {
+        std::vector<std::vector<int>> rows;
+        const int num_rows = 3 + static_cast<int>(rng() % 5);
+        for (int r = 0; r < num_rows; ++r) {
+            std::vector<int> row;
+            for (int v = 0; v < 12; ++v)
+                if (rng() % 4 == 0) row.push_back(v);
+            if (row.empty()) row.push_back(static_cast<int>(rng() % 12));
+            rows.push_back(row);
+        }
+        const auto g = grid_scene(rows, instance % 2 == 0);
+        const auto [k, tour] = brute_force(g);
+        for (const char* formulation : {"default", "paper"}) {
+            scan::plan_options opt;
+            opt.formulation = formulation;
+            const scan::plan p = scan::solve_plan(g, opt);
+            REQUIRE(p.status == termination::optimal);
+            CHECK(static_cast<int>(p.standpoints.size()) == k);
+            std::vector<int> chosen = p.standpoints;
+            std::sort(chosen.begin(), chosen.end());
+            CHECK(covers(g, chosen));
+            CHECK(connected(g, chosen));
+        }
     }
 }

@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -68,6 +69,9 @@ inline CGAL::Bounded_side locate(point c, const exact_polygon_with_holes& p) {
 
 } // namespace detail
 
+/// Most grid points make_candidates enumerates (the bundled scenes need < 1e6).
+inline constexpr double max_grid_points = 1e7;
+
 inline candidate_set make_candidates(const scene_description& s, const scene_region& r,
                                      const scene_parameters& par, const geometry_tolerances& tol = {}) {
     candidate_set out;
@@ -90,7 +94,15 @@ inline candidate_set make_candidates(const scene_description& s, const scene_reg
         return false;
     };
     const double g = par.grid_size;
-    const long ni = static_cast<long>(std::floor((maxx - minx) / g)), nj = static_cast<long>(std::floor((maxy - miny) / g));
+    // Refuse grids that cannot be enumerated (and whose counts would not fit a long).
+    const double cols = std::floor((maxx - minx) / g) + 1, rows = std::floor((maxy - miny) / g) + 1;
+    if (!(cols * rows <= max_grid_points)) {
+        char why[160];
+        std::snprintf(why, sizeof why, "grid_size %g m gives %.6g x %.6g grid points over the boundary's bounding box (at most %g)",
+                      g, cols, rows, max_grid_points);
+        throw invalid_argument("geometry.grid_too_large", why);
+    }
+    const long ni = static_cast<long>(cols) - 1, nj = static_cast<long>(rows) - 1;
     for (long j = 0; j <= nj; ++j)
         for (long i = 0; i <= ni; ++i) {
             const point c{minx + static_cast<double>(i) * g, miny + static_cast<double>(j) * g};

@@ -77,7 +77,7 @@ scene_geometry compute_scene_geometry(const scene_description& scene, const geom
     g.seconds.overlaps = since(t);
 
     t = clock::now();
-    g.registrability = registrability_graph(g.overlaps, metric);
+    g.registrability = registrability_graph(g, metric);
     g.seconds.registrability = since(t);
 
     if (par.observe_floor) {

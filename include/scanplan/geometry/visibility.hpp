@@ -74,29 +74,8 @@ public:
         parts.clear();
         const exact_point eq = to_exact(q);
         segment_arrangement out;
-        segment_arrangement::Face_handle f;
-        const auto located = loc_->locate(eq);
-        if (auto face = boost::get<segment_arrangement::Face_const_handle>(&located)) {
-            if ((*face)->is_unbounded()) return;
-            f = tev_->compute_visibility(eq, *face, out);
-        } else if (auto he = boost::get<segment_arrangement::Halfedge_const_handle>(&located)) {
-            auto h = *he;
-            if (!is_wall_direction(h)) h = h->twin();
-            if (!is_wall_direction(h)) return;
-            f = tev_->compute_visibility(eq, h, out);
-        } else if (auto v = boost::get<segment_arrangement::Vertex_const_handle>(&located)) {
-            auto first = (*v)->incident_halfedges(), c = first;
-            segment_arrangement::Halfedge_const_handle pick;
-            bool found = false;
-            do {
-                if (is_wall_direction(c)) pick = c, found = true;
-            } while (!found && ++c != first);
-            if (!found) return;
-            f = tev_->compute_visibility(eq, pick, out);
-        } else {
-            return;
-        }
-        if (!f->has_outer_ccb()) return;
+        const segment_arrangement::Face_handle f = visibility_face(eq, out);
+        if (f == segment_arrangement::Face_handle()) return;
         auto first = f->outer_ccb(), c = first;
         do {
             const exact_point& a = c->source()->point();
@@ -131,7 +110,48 @@ public:
         parts.resize(n);
     }
 
+    /// V(q) with its exact vertices (CGAL's regularised triangular expansion,
+    /// no range limit); empty when q is outside P.
+    exact_polygon compute_exact(const exact_point& q) const {
+        exact_polygon poly;
+        segment_arrangement out;
+        const segment_arrangement::Face_handle f = visibility_face(q, out);
+        if (f == segment_arrangement::Face_handle()) return poly;
+        auto first = f->outer_ccb(), c = first;
+        do poly.push_back(c->source()->point());
+        while (++c != first);
+        return poly;
+    }
+
 private:
+    /// The face of `out` that is V(eq); a default handle when eq is outside P.
+    segment_arrangement::Face_handle visibility_face(const exact_point& eq, segment_arrangement& out) const {
+        segment_arrangement::Face_handle f;
+        const auto located = loc_->locate(eq);
+        if (auto face = boost::get<segment_arrangement::Face_const_handle>(&located)) {
+            if ((*face)->is_unbounded()) return {};
+            f = tev_->compute_visibility(eq, *face, out);
+        } else if (auto he = boost::get<segment_arrangement::Halfedge_const_handle>(&located)) {
+            auto h = *he;
+            if (!is_wall_direction(h)) h = h->twin();
+            if (!is_wall_direction(h)) return {};
+            f = tev_->compute_visibility(eq, h, out);
+        } else if (auto v = boost::get<segment_arrangement::Vertex_const_handle>(&located)) {
+            auto first = (*v)->incident_halfedges(), c = first;
+            segment_arrangement::Halfedge_const_handle pick;
+            bool found = false;
+            do {
+                if (is_wall_direction(c)) pick = c, found = true;
+            } while (!found && ++c != first);
+            if (!found) return {};
+            f = tev_->compute_visibility(eq, pick, out);
+        } else {
+            return {};
+        }
+        if (!f->has_outer_ccb()) return {};
+        return f;
+    }
+
     bool is_wall_direction(segment_arrangement::Halfedge_const_handle h) const {
         const point a = to_point(h->source()->point()), b = to_point(h->target()->point());
         return directed_.count({{a.x, a.y}, {b.x, b.y}}) > 0 && !h->face()->is_unbounded();

@@ -117,29 +117,33 @@ inline cut_side min_st_cut(int n, std::span<const weighted_edge> edges, int s, i
     if (s == t) throw invalid_argument("graph.min_cut_terminals", "graph::min_st_cut: s and t are the same node");
     detail::flow_graph g(static_cast<std::size_t>(n));
     double total = 0.0;
-    auto add_arc = [&g](int a, int b, double cap) {
-        const auto e = boost::add_edge(a, b, g).first;
-        const auto r = boost::add_edge(b, a, g).first;
-        g[e].capacity = cap;
-        g[r].capacity = 0.0;
-        g[e].reverse = r;
-        g[r].reverse = e;
-    };
     for (const weighted_edge& e : edges) {
         detail::check_node(n, e.u, "graph::min_st_cut");
         detail::check_node(n, e.v, "graph::min_st_cut");
         detail::check_weight(e.w, "graph::min_st_cut");
-        if (e.u == e.v || e.w == 0.0) continue;
-        add_arc(e.u, e.v, e.w);
-        add_arc(e.v, e.u, e.w);
-        total += e.w;
+        if (e.u != e.v) total += e.w;
+    }
+    const double scale = detail::flow_scale(total);
+    auto add_arc = [&g](int a, int b, std::int64_t cap) {
+        const auto e = boost::add_edge(a, b, g).first;
+        const auto r = boost::add_edge(b, a, g).first;
+        g[e].capacity = cap;
+        g[r].capacity = 0;
+        g[e].reverse = r;
+        g[r].reverse = e;
+    };
+    for (const weighted_edge& e : edges) {
+        const std::int64_t cap = detail::to_fixed(e.w, scale);
+        if (e.u == e.v || cap == 0) continue;
+        add_arc(e.u, e.v, cap);
+        add_arc(e.v, e.u, cap);
     }
     boost::push_relabel_max_flow(g, static_cast<std::size_t>(s), static_cast<std::size_t>(t),
                                  boost::capacity_map(boost::get(&detail::flow_arc::capacity, g))
                                      .residual_capacity_map(boost::get(&detail::flow_arc::residual, g))
                                      .reverse_edge_map(boost::get(&detail::flow_arc::reverse, g))
                                      .vertex_index_map(boost::get(boost::vertex_index, g)));
-    const double saturated = tol.zero * std::max(1.0, total);
+    const double saturated = tol.zero * std::max(1.0, total) * scale;
     std::vector<char> in_side(static_cast<std::size_t>(n), 0);
     auto reach = [&](bool avoid_t) { // breadth-first search over unsaturated arcs
         std::fill(in_side.begin(), in_side.end(), 0);
@@ -148,7 +152,7 @@ inline cut_side min_st_cut(int n, std::span<const weighted_edge> edges, int s, i
         for (std::size_t head = 0; head < queue.size(); ++head)
             for (auto [it, end] = boost::out_edges(static_cast<std::size_t>(queue[head]), g); it != end; ++it) {
                 const auto w = static_cast<int>(boost::target(*it, g));
-                if (!in_side[w] && !(avoid_t && w == t) && g[*it].residual > saturated) {
+                if (!in_side[w] && !(avoid_t && w == t) && static_cast<double>(g[*it].residual) > saturated) {
                     in_side[w] = 1;
                     queue.push_back(w);
                 }
@@ -190,16 +194,17 @@ inline vertex_cut min_vertex_cut(int n, std::span<const std::pair<int, int>> edg
         detail::check_weight(weight[v], "graph::min_vertex_cut");
         total += weight[v];
     }
-    const double big = 2.0 * total + 1.0; // more than any separator
-    auto add_arc = [&g](int a, int b, double cap) {
+    const double scale = detail::flow_scale(total + 1.0);
+    const std::int64_t big = detail::to_fixed(total + 1.0, scale) + 1; // more than any separator
+    auto add_arc = [&g](int a, int b, std::int64_t cap) {
         const auto e = boost::add_edge(a, b, g).first;
         const auto r = boost::add_edge(b, a, g).first;
         g[e].capacity = cap;
-        g[r].capacity = 0.0;
+        g[r].capacity = 0;
         g[e].reverse = r;
         g[r].reverse = e;
     };
-    for (int v = 0; v < n; ++v) add_arc(2 * v, 2 * v + 1, (v == s || v == t) ? big : weight[v]);
+    for (int v = 0; v < n; ++v) add_arc(2 * v, 2 * v + 1, (v == s || v == t) ? big : detail::to_fixed(weight[v], scale));
     for (const auto& [u, v] : edges) {
         if (u == v) continue;
         add_arc(2 * u + 1, 2 * v, big);
@@ -211,14 +216,14 @@ inline vertex_cut min_vertex_cut(int n, std::span<const std::pair<int, int>> edg
                                      .residual_capacity_map(boost::get(&detail::flow_arc::residual, g))
                                      .reverse_edge_map(boost::get(&detail::flow_arc::reverse, g))
                                      .vertex_index_map(boost::get(boost::vertex_index, g)));
-    const double saturated = tol.zero * std::max(1.0, total);
+    const double saturated = tol.zero * std::max(1.0, total) * scale;
     std::vector<char> reached(static_cast<std::size_t>(2 * n), 0);
     std::vector<int> queue{source};
     reached[source] = 1;
     for (std::size_t head = 0; head < queue.size(); ++head)
         for (auto [it, end] = boost::out_edges(static_cast<std::size_t>(queue[head]), g); it != end; ++it) {
             const auto w = static_cast<int>(boost::target(*it, g));
-            if (!reached[w] && w != sink && g[*it].residual > saturated) {
+            if (!reached[w] && w != sink && static_cast<double>(g[*it].residual) > saturated) {
                 reached[w] = 1;
                 queue.push_back(w);
             }

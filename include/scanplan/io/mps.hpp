@@ -255,7 +255,7 @@ private:
         throw parse_error(id, file_, line_no_, reason);
     }
 
-    static std::string quoted(std::string_view s) { return concat("'", s, "'"); }
+    static std::string quoted(std::string_view s) { return quoted_for_message(s); }
 
     double number(std::string_view text, const char* what, bool finite) const {
         double v = 0;

@@ -49,7 +49,46 @@ struct scene {
     std::vector<std::string> warnings;        ///< repairs and ignored members
 };
 
+/// Largest coordinate magnitude a scene may hold (metres in a projected CRS,
+/// or degrees): no CRS on Earth comes near it, and it keeps areas and the
+/// candidate grid finite.
+inline constexpr double max_scene_coordinate = 1e9;
+/// Largest extent in degrees of a longitude/latitude scene (both directions).
+inline constexpr double max_lonlat_span = 10;
+
 namespace detail {
+
+/// A SAX handler that only records where nlohmann's parser failed (for the
+/// line of an error the DOM parser reports without a position: number overflow).
+struct error_position_sax {
+    std::size_t position = 0;
+    bool failed = false;
+    bool null() { return true; }
+    bool boolean(bool) { return true; }
+    bool number_integer(nlohmann::json::number_integer_t) { return true; }
+    bool number_unsigned(nlohmann::json::number_unsigned_t) { return true; }
+    bool number_float(nlohmann::json::number_float_t, const std::string&) { return true; }
+    bool string(std::string&) { return true; }
+    bool binary(nlohmann::json::binary_t&) { return true; }
+    bool start_object(std::size_t) { return true; }
+    bool key(std::string&) { return true; }
+    bool end_object() { return true; }
+    bool start_array(std::size_t) { return true; }
+    bool end_array() { return true; }
+    bool parse_error(std::size_t where, const std::string&, const nlohmann::json::exception&) {
+        position = where, failed = true;
+        return false;
+    }
+};
+
+/// The string member `key` of `o`, or "" when it is missing or not a string.
+inline std::string string_member(const nlohmann::json& o, const char* key) {
+    if (!o.is_object()) return {};
+    const auto it = o.find(key);
+    return it != o.end() && it->is_string() ? it->get<std::string>() : std::string();
+}
+
+inline std::string type_of(const nlohmann::json& v) { return std::string("JSON ") + v.type_name(); }
 
 inline std::size_t line_of(const std::string& text, std::size_t byte) {
     std::size_t line = 1;
@@ -68,11 +107,14 @@ public:
         } catch (const nlohmann::json::parse_error& e) {
             throw parse_error("scene.json", file_, line_of(text_, e.byte), std::string("unreadable JSON: ") + e.what());
         } catch (const nlohmann::json::out_of_range& e) {
-            throw parse_error("scene.non_finite", file_, 0, std::string("a number does not fit a double: ") + e.what());
+            error_position_sax where;
+            nlohmann::json::sax_parse(text_, &where);
+            throw parse_error("scene.non_finite", file_, where.failed ? line_of(text_, where.position) : 0,
+                              std::string("a number does not fit a double: ") + e.what());
         } catch (const nlohmann::json::exception& e) {
             throw parse_error("scene.json", file_, 0, std::string("unreadable JSON: ") + e.what());
         }
-        if (!j.is_object() || j.value("type", "") != "FeatureCollection")
+        if (!j.is_object() || string_member(j, "type") != "FeatureCollection")
             fail("scene.not_feature_collection", "the top level must be a GeoJSON FeatureCollection");
         if (!j.contains("features") || !j["features"].is_array()) fail("scene.no_features", "member 'features' must be an array");
         scene s;
@@ -89,8 +131,7 @@ public:
             const auto& ft = features[f];
             if (!ft.is_object() || !ft.contains("geometry") || !ft["geometry"].is_object())
                 fail_feature(f, "scene.bad_feature", "not a GeoJSON Feature with a geometry");
-            const bool is_boundary = ft.contains("properties") && ft["properties"].is_object() &&
-                                     ft["properties"].value("role", "") == "boundary";
+            const bool is_boundary = ft.contains("properties") && string_member(ft["properties"], "role") == "boundary";
             visit_positions(f, ft["geometry"], [&](double x, double y) {
                 minx = std::min(minx, x), maxx = std::max(maxx, x), miny = std::min(miny, y), maxy = std::max(maxy, y);
                 if (!(std::abs(x) <= 180 && std::abs(y) <= 90)) all_lonlat = false;
@@ -101,6 +142,10 @@ public:
         const bool degrees = j.contains("crs_units") && j["crs_units"] == "degrees";
         s.frame.geographic = any && (degrees || (all_lonlat && maxx - minx < 0.5 && maxy - miny < 0.5));
         if (s.frame.geographic) {
+            // The local projection is meant for a site, not a continent (and breaks down far away).
+            if (maxx - minx > max_lonlat_span || maxy - miny > max_lonlat_span)
+                fail("scene.coordinate_range", "a longitude/latitude scene may span at most 10 degrees, this one spans " +
+                                                   std::to_string(maxx - minx) + " x " + std::to_string(maxy - miny));
             s.frame.projection.lon0 = (minx + maxx) / 2;
             s.frame.projection.lat0 = (miny + maxy) / 2;
         } else if (std::isfinite(bminx)) {
@@ -121,7 +166,7 @@ public:
                 fail_feature(f, "scene.no_role", "properties.role is missing (boundary, obstacle, restricted or fixed)");
             const std::string role = props["role"];
             const auto& g = ft["geometry"];
-            const std::string type = g.value("type", "");
+            const std::string type = string_member(g, "type");
             auto observe = [&](bool fallback) {
                 if (!props.contains("observe")) return fallback;
                 if (!props["observe"].is_boolean()) fail_feature(f, "scene.bad_observe", "properties.observe must be true or false");
@@ -177,28 +222,44 @@ private:
     template <class F>
     void visit_positions(std::size_t f, const nlohmann::json& g, F&& visit) const {
         if (!g.contains("coordinates")) fail_feature(f, "scene.bad_coordinates", "geometry has no coordinates");
-        walk(f, g["coordinates"], visit);
+        walk(f, g["coordinates"], visit, 0);
     }
     template <class F>
-    void walk(std::size_t f, const nlohmann::json& c, F&& visit) const {
-        if (!c.is_array()) fail_feature(f, "scene.bad_coordinates", "coordinates must be arrays of numbers");
-        if (!c.empty() && c[0].is_number()) {
-            if (c.size() < 2 || !c[0].is_number() || !c[1].is_number())
-                fail_feature(f, "scene.bad_coordinates", "a position needs two numbers");
-            const double x = c[0].get<double>(), y = c[1].get<double>();
-            if (!std::isfinite(x) || !std::isfinite(y)) fail_feature(f, "scene.non_finite", "non-finite coordinate");
-            visit(x, y);
+    void walk(std::size_t f, const nlohmann::json& c, F&& visit, int depth) const {
+        // A MultiPolygon nests positions 4 deep; deeper input is nonsense (and would recurse).
+        if (depth > 4) fail_feature(f, "scene.bad_coordinates", "coordinates nested deeper than a MultiPolygon's");
+        if (!c.is_array())
+            fail_feature(f, "scene.bad_coordinates", "coordinates must be arrays of numbers, got a " + type_of(c));
+        if (!c.empty() && !c[0].is_array()) {
+            const geometry::point p = checked_position(f, c);
+            visit(p.x, p.y);
             return;
         }
-        for (const auto& e : c) walk(f, e, visit);
+        for (const auto& e : c) walk(f, e, visit, depth + 1);
+    }
+
+    /// A position [x, y, ...] with finite coordinates of sane magnitude (scene coordinates).
+    geometry::point checked_position(std::size_t f, const nlohmann::json& c) const {
+        if (!c.is_array() || c.size() < 2 || !c[0].is_number() || !c[1].is_number())
+            fail_feature(f, "scene.bad_coordinates",
+                         "a position needs two numbers, got " + (c.is_array() ? c.dump().substr(0, 60) : "a " + type_of(c)));
+        const double x = c[0].get<double>(), y = c[1].get<double>();
+        if (!std::isfinite(x) || !std::isfinite(y)) fail_feature(f, "scene.non_finite", "non-finite coordinate");
+        if (std::abs(x) > max_scene_coordinate || std::abs(y) > max_scene_coordinate)
+            fail_feature(f, "scene.coordinate_range",
+                         "coordinate " + c.dump().substr(0, 60) + " exceeds 1e9 in magnitude (metres in a projected CRS)");
+        return {x, y};
     }
 
     geometry::point position(std::size_t f, const nlohmann::json& c, const scene& s) const {
-        if (!c.is_array() || c.size() < 2 || !c[0].is_number() || !c[1].is_number())
-            fail_feature(f, "scene.bad_coordinates", "a position needs two numbers");
-        const double x = c[0].get<double>(), y = c[1].get<double>();
-        if (!std::isfinite(x) || !std::isfinite(y)) fail_feature(f, "scene.non_finite", "non-finite coordinate");
-        return s.frame.to_local(x, y);
+        const geometry::point p = checked_position(f, c);
+        if (s.frame.geographic && !(std::abs(p.x) <= 180 && std::abs(p.y) <= 90))
+            fail_feature(f, "scene.coordinate_range",
+                         "position " + c.dump().substr(0, 60) + " is not a longitude/latitude in degrees");
+        const geometry::point q = s.frame.to_local(p.x, p.y);
+        if (!std::isfinite(q.x) || !std::isfinite(q.y))
+            fail_feature(f, "scene.non_finite", "position " + c.dump().substr(0, 60) + " projects to a non-finite point");
+        return q;
     }
 
     /// One GeoJSON polygon (outer ring, holes), repaired; may fall into several.
@@ -209,8 +270,11 @@ private:
             if (!c[k].is_array()) fail_feature(f, "scene.bad_coordinates", "a ring must be an array of positions");
             geometry::ring r;
             for (const auto& p : c[k]) r.push_back(position(f, p, s));
-            const auto rep = repair(r);
             const std::string where = "ring " + std::to_string(k) + (k == 0 ? " (outer)" : " (hole)");
+            // GeoJSON (RFC 7946, 3.1.6): a linear ring is closed, its last position repeats the first.
+            if (!r.empty() && !(r.front() == r.back()))
+                fail_feature(f, "scene.invalid_ring", where + ": not closed (GeoJSON: the last position must repeat the first)");
+            const auto rep = repair(r);
             if (!rep.error.empty()) fail_feature(f, "scene.invalid_ring", where + ": " + rep.error);
             for (const auto& note : rep.notes) s.warnings.push_back("feature " + std::to_string(f) + ", " + where + ": repaired: " + note);
             rings.push_back(rep.loops);

@@ -165,14 +165,7 @@ inline bool parse_integer(std::string_view s, long long& out) {
     return ec == std::errc{} && ptr == end;
 }
 
-inline std::string quoted(std::string_view s) {
-    std::string out;
-    out.reserve(s.size() + 2);
-    out += '\'';
-    out += s;
-    out += '\'';
-    return out;
-}
+inline std::string quoted(std::string_view s) { return quoted_for_message(s); }
 
 struct text_line {
     std::string_view text; ///< trimmed

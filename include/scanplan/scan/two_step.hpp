@@ -43,7 +43,8 @@ inline network_problem scene_network(const geometry::scene_geometry& g, const pl
 
 /// The fewest standpoints (level 1 of TwoStep and OneStep). The default
 /// formulation drops dominated candidates first (redundancy 1; exact for the
-/// count) and adds the greedy heuristic.
+/// count) and adds the greedy heuristic; every formulation starts from a
+/// greedy plan (greedy_cover, or greedy_redundant_cover for redundancy 2).
 inline level_result fewest_standpoints(const geometry::scene_geometry& g, const plan_options& opt,
                                        const std::vector<int>& start, const limits& lim) {
     network_problem np = scene_network(g, opt);
@@ -62,6 +63,10 @@ inline level_result fewest_standpoints(const geometry::scene_geometry& g, const 
     }
     std::vector<int> s = start;
     if (!np.banned.empty() && std::any_of(s.begin(), s.end(), [&](int v) { return np.banned[v] != 0; })) s.clear();
+    if (s.empty()) { // a greedy plan as the first incumbent (the driver checks it against every constraint)
+        const std::vector<double> ones(static_cast<std::size_t>(np.nodes), 1.0);
+        s = np.redundancy >= 2 ? greedy_redundant_cover(np, ones) : greedy_cover(np, ones);
+    }
     level_options lo{lim, opt.log, opt.seed};
     return solve_cover_level(np, s, lo, std::move(h));
 }

@@ -6,7 +6,9 @@
 
 #include <boost/graph/adjacency_list.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 namespace scanplan::graph::detail {
@@ -18,11 +20,18 @@ using undirected_graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::
 
 using flow_traits = boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
 
+/// Capacities in fixed point (integers): Boost's push-relabel checks flow
+/// conservation with exact equality, which doubles break by rounding.
 struct flow_arc {
-    double capacity = 0.0;
-    double residual = 0.0;
+    std::int64_t capacity = 0;
+    std::int64_t residual = 0;
     flow_traits::edge_descriptor reverse{};
 };
+
+/// The fixed-point scale for capacities summing to `total`: the sum maps to
+/// 2^46, leaving room for excesses of many arcs in 64 bits.
+inline double flow_scale(double total) { return 70368744177664.0 / std::max(total, 1e-300); }
+inline std::int64_t to_fixed(double capacity, double scale) { return static_cast<std::int64_t>(std::llround(capacity * scale)); }
 /// Directed flow network: every arc has a reverse arc of capacity 0.
 using flow_graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property, flow_arc>;
 

@@ -112,9 +112,11 @@ inline ring_repair repair(const ring& input) {
     ring_repair out;
     ring r = drop_duplicates(input);
     if (r.size() + 1 < input.size()) out.notes.push_back("repeated points removed");
+    const std::size_t distinct = r.size();
     if (remove_spikes(r)) out.notes.push_back("zero-width spikes removed");
     if (r.size() < 3) {
-        out.error = "fewer than 3 distinct vertices";
+        // Three or more distinct vertices that collapse to a line are a zero-area ring.
+        out.error = distinct >= 3 ? "zero area (the vertices lie on one line)" : "fewer than 3 distinct vertices";
         return out;
     }
     if (is_simple(r)) {

@@ -9,8 +9,30 @@
 #include <cerrno>
 #include <cstring>
 #include <string>
+#include <string_view>
 
 namespace scanplan::io::detail {
+
+/// `s` in single quotes for an error message: control bytes (a NUL would cut
+/// the message short) shown as \xNN, and text longer than `max` bytes cut with "...".
+inline std::string quoted_for_message(std::string_view s, std::size_t max = 80) {
+    std::string out = "'";
+    const std::size_t n = s.size() > max ? max : s.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        const auto c = static_cast<unsigned char>(s[k]);
+        if (c < 0x20 || c == 0x7f) {
+            static constexpr char hex[] = "0123456789abcdef";
+            out += "\\x";
+            out += hex[c >> 4];
+            out += hex[c & 15];
+        } else {
+            out += static_cast<char>(c);
+        }
+    }
+    if (n < s.size()) out += "...";
+    out += '\'';
+    return out;
+}
 
 /// Bytes requested from zlib per read call, and its internal buffer size.
 inline constexpr unsigned text_source_chunk = 1u << 20;

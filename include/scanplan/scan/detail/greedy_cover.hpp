@@ -2,6 +2,7 @@
 // standpoints through the registrability graph, then drop the redundant ones.
 #pragma once
 
+#include "../../graph/algorithms.hpp"
 #include "network_model.hpp"
 
 #include <algorithm>
@@ -116,6 +117,73 @@ inline std::vector<int> greedy_cover(const network_problem& np, std::span<const 
             continue;
         }
         for (int r : rows_of[v]) --cover[r];
+    }
+    std::vector<int> out;
+    for (int v = 0; v < m; ++v)
+        if (on[v]) out.push_back(v);
+    return out;
+}
+
+/// A greedy plan whose registration network is after-pruning-2-edge-
+/// connected: greedy_cover, then while the network with its pendant nodes
+/// pruned has a bridge a-b, add a candidate registrable with both sides of
+/// it (or two registrable candidates, one per side), which closes a cycle
+/// through the bridge. Returns empty when it gets stuck.
+inline std::vector<int> greedy_redundant_cover(const network_problem& np, std::span<const double> weight) {
+    std::vector<int> chosen = greedy_cover(np, weight);
+    if (chosen.empty()) return chosen;
+    const int m = np.nodes;
+    auto is_fixed = [&](int v) { return !np.fixed.empty() && np.fixed[v]; };
+    auto is_banned = [&](int v) { return !np.banned.empty() && np.banned[v] && !is_fixed(v); };
+    std::vector<std::vector<int>> adj(m);
+    for (auto [a, b] : np.registration) adj[a].push_back(b), adj[b].push_back(a);
+    std::vector<char> on(m, 0);
+    for (int v : chosen) on[v] = 1;
+    for (int round = 0; round < m; ++round) {
+        std::vector<int> degree(m, 0);
+        std::vector<std::pair<int, int>> induced, kept;
+        for (auto [a, b] : np.registration)
+            if (on[a] && on[b]) induced.emplace_back(a, b), ++degree[a], ++degree[b];
+        for (auto [a, b] : induced)
+            if (degree[a] >= 2 && degree[b] >= 2) kept.emplace_back(a, b);
+        const auto br = graph::bridges(m, kept);
+        if (br.empty()) break;
+        const auto [a, b] = kept[br.front()];
+        // The two sides of the bridge in the kept network.
+        std::vector<std::vector<int>> kadj(m);
+        for (std::size_t e = 0; e < kept.size(); ++e)
+            if (static_cast<int>(e) != br.front()) kadj[kept[e].first].push_back(kept[e].second), kadj[kept[e].second].push_back(kept[e].first);
+        auto side_of = [&](int s) {
+            std::vector<char> in(m, 0);
+            std::vector<int> q{s};
+            in[s] = 1;
+            for (std::size_t h = 0; h < q.size(); ++h)
+                for (int w : kadj[q[h]])
+                    if (!in[w]) in[w] = 1, q.push_back(w);
+            return in;
+        };
+        const auto A = side_of(a), B = side_of(b);
+        auto touches = [&](int w, const std::vector<char>& side) {
+            return std::any_of(adj[w].begin(), adj[w].end(), [&](int u) { return side[u] != 0; });
+        };
+        int pick = -1;
+        for (int w = 0; w < m && pick < 0; ++w)
+            if (!on[w] && !is_banned(w) && touches(w, A) && touches(w, B)) pick = w;
+        if (pick >= 0) {
+            on[pick] = 1;
+            continue;
+        }
+        int p1 = -1, p2 = -1;
+        for (int w = 0; w < m && p1 < 0; ++w) {
+            if (on[w] || is_banned(w) || !touches(w, A)) continue;
+            for (int u : adj[w])
+                if (!on[u] && !is_banned(u) && touches(u, B)) {
+                    p1 = w, p2 = u;
+                    break;
+                }
+        }
+        if (p1 < 0) return {};
+        on[p1] = on[p2] = 1;
     }
     std::vector<int> out;
     for (int v = 0; v < m; ++v)

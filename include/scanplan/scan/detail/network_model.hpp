@@ -10,6 +10,7 @@
 #include "../../lp/lp_problem.hpp"
 #include "../../mip/branch_and_cut.hpp"
 #include "induced_connectivity.hpp"
+#include "rooted_subtour_cuts.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -331,15 +332,23 @@ inline level_result solve_cover_level(const network_problem& np, const std::vect
     return r;
 }
 
-/// Tour level: min tour cost over the network problem with the tour
-/// problem's degree rows and edges; generalized subtour cuts y(delta(S)) >=
-/// 2 (x_i + x_j - 1) by max-flow (the paper formulation: only at integral
-/// points). `start_cycle` (tour nodes in order, the depot as np.nodes) is
-/// a MIP start when non-empty. The order reported begins at the depot, or
-/// else at the first chosen tour node.
-inline level_result solve_tour_level(const network_problem& np, const tour_problem& tp,
-                                     const std::vector<int>& start_cycle, const level_options& o) {
-    lp::lp_problem p;
+/// The tour level as an lp_problem, with where everything lives.
+struct tour_model {
+    lp::lp_problem problem;
+    network_columns network;
+    std::vector<int> tour_id;                 ///< per node (and the depot at index nodes): tour node id or -1
+    std::vector<int> tour_col;                ///< per tour node: its x (or depot) column
+    std::vector<int> y;                       ///< per tour edge: its column
+    std::vector<std::pair<int, int>> local_edges; ///< per tour edge: its tour-node ends
+};
+
+/// Builds the tour level: the covering part with zero costs, the count row
+/// (max_chosen), the depot column, the y columns with the edge costs and
+/// the degree rows y(delta(v)) = 2 x_v. The subtour family is not in it
+/// (solve_tour_level separates it; exporters add a compact equivalent).
+inline tour_model build_tour_level(const network_problem& np, const tour_problem& tp) {
+    tour_model tm;
+    lp::lp_problem& p = tm.problem;
     std::vector<lp::triplet> t;
     const network_columns c = add_network(p, t, np, 0.0);
     auto add_row = [&](double lo, double up) {
@@ -354,7 +363,9 @@ inline level_result solve_tour_level(const network_problem& np, const tour_probl
             if (np.fixed.empty() || !np.fixed[v]) t.push_back({i, c.x[v], 1.0});
     }
     // Tour nodes: the nodes with a degree row, then the depot.
-    std::vector<int> tour_id(m + 1, -1), tour_col;
+    std::vector<int>& tour_id = tm.tour_id;
+    std::vector<int>& tour_col = tm.tour_col;
+    tour_id.assign(m + 1, -1);
     for (int v = 0; v < m; ++v)
         if (tp.in_tour[v]) tour_id[v] = static_cast<int>(tour_col.size()), tour_col.push_back(c.x[v]);
     if (tp.depot) {
@@ -367,8 +378,9 @@ inline level_result solve_tour_level(const network_problem& np, const tour_probl
         tour_col.push_back(static_cast<int>(p.cost.size()) - 1);
     }
     const int k = static_cast<int>(tour_col.size());
-    std::vector<int> y(tp.edges.size());
-    std::vector<std::pair<int, int>> local_edges;
+    std::vector<int>& y = tm.y;
+    y.resize(tp.edges.size());
+    std::vector<std::pair<int, int>>& local_edges = tm.local_edges;
     for (std::size_t e = 0; e < tp.edges.size(); ++e) {
         const auto& te = tp.edges[e];
         y[e] = static_cast<int>(p.cost.size());
@@ -391,15 +403,63 @@ inline level_result solve_tour_level(const network_problem& np, const tour_probl
     p.row_names.assign(p.row_lower.size(), {});
     p.matrix = lp::csc_matrix::from_triplets(static_cast<int>(p.row_lower.size()), static_cast<int>(p.cost.size()), t);
 
+    tm.network = c;
+    return tm;
+}
+
+/// Tour level: min tour cost over the network problem with the tour
+/// problem's degree rows and edges; generalized subtour cuts y(delta(S)) >=
+/// 2 (x_i + x_j - 1) by max-flow (the paper formulation: only at integral
+/// points). `start_cycle` (tour nodes in order, the depot as np.nodes) is
+/// a MIP start when non-empty. The order reported begins at the depot, or
+/// else at the first chosen tour node.
+inline level_result solve_tour_level(const network_problem& np, const tour_problem& tp,
+                                     const std::vector<int>& start_cycle, const level_options& o) {
+    tour_model tm = build_tour_level(np, tp);
+    const lp::lp_problem& p = tm.problem;
+    const network_columns& c = tm.network;
+    const std::vector<int>&tour_id = tm.tour_id, &tour_col = tm.tour_col, &y = tm.y;
+    const std::vector<std::pair<int, int>>& local_edges = tm.local_edges;
+    const int m = np.nodes;
+    const int k = static_cast<int>(tour_col.size());
     mip::branch_and_cut<> bc(p, mip_options_for(o));
     network_separators seps(np, c);
     seps.attach(bc);
     graph::connectivity_separator tour(k, local_edges, tour_col, y, 2);
     lazy_only<graph::connectivity_separator> lazy_tour(tour);
-    if (np.paper)
+    // Root sets for the rooted cuts: the depot, fixed tour nodes, the smallest coverage rows.
+    std::vector<std::vector<int>> roots;
+    if (tp.depot) roots.push_back({tour_id[m]});
+    for (int v = 0; v < m && roots.size() < 3; ++v)
+        if (!np.fixed.empty() && np.fixed[v] && tour_id[v] >= 0) roots.push_back({tour_id[v]});
+    {
+        std::vector<const std::vector<int>*> rows;
+        for (const auto& r : np.rows)
+            if (std::all_of(r.begin(), r.end(), [&](int v) { return tour_id[v] >= 0; })) rows.push_back(&r);
+        std::stable_sort(rows.begin(), rows.end(), [](auto* a, auto* b) { return a->size() < b->size(); });
+        for (std::size_t i = 0; i < rows.size() && roots.size() < 4; ++i) {
+            std::vector<int> R;
+            for (int v : *rows[i]) R.push_back(tour_id[v]);
+            roots.push_back(std::move(R));
+        }
+    }
+    rooted_subtour_cuts rooted(k, local_edges, tour_col, y, std::move(roots));
+    {
+        std::vector<std::vector<int>> tour_rows;
+        for (const auto& r : np.rows)
+            if (std::all_of(r.begin(), r.end(), [&](int v) { return tour_id[v] >= 0; })) {
+                std::vector<int> R;
+                for (int v : r) R.push_back(tour_id[v]);
+                tour_rows.push_back(std::move(R));
+            }
+        rooted.set_rows(std::move(tour_rows));
+    }
+    if (np.paper) {
         bc.add_separator(lazy_tour);
-    else
+    } else {
         bc.add_separator(tour);
+        bc.add_separator(rooted);
+    }
     if (!start_cycle.empty()) {
         std::vector<double> s(p.cost.size(), 0.0);
         std::vector<int> chosen;

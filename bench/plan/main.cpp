@@ -1,0 +1,100 @@
+// bench/plan: the paper's Table 2 on the shipped scenes (seconds, tour length
+// and proven gap per method) and a table of redundancy 1 vs 2.
+// usage: scanplan_bench_plan [--time-limit S] [--max-candidates N] [--methods a,b] [SCENE.geojson ...]
+#include <scanplan/geometry/compute_scene_geometry.hpp>
+#include <scanplan/graph/algorithms.hpp>
+#include <scanplan/io/scene.hpp>
+#include <scanplan/scan/planner.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+/// Bridges of the plan's registration network (single registrations whose failure splits it).
+int bridges_of(const scanplan::scan::plan& p, int n) {
+    std::vector<std::pair<int, int>> edges;
+    for (const auto& l : p.registration) edges.emplace_back(l.a, l.b);
+    return static_cast<int>(scanplan::graph::bridges(n, edges).size());
+}
+
+/// "proven" gap of a plan: 0 when both levels are proven, the last level's relative gap otherwise, "-" for heuristics.
+std::string gap_of(const scanplan::scan::plan& p) {
+    if (p.optimal) return "0";
+    if (p.method == "localsearch") return "-";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f%%", 100.0 * p.gap);
+    return buf;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    double time_limit = 600.0;
+    int max_candidates = 660;
+    std::vector<std::string> methods = {"twostep", "onestep", "localsearch", "ls+onestep"}, files;
+    for (int k = 1; k < argc; ++k) {
+        if (std::strcmp(argv[k], "--time-limit") == 0 && k + 1 < argc) time_limit = std::stod(argv[++k]);
+        else if (std::strcmp(argv[k], "--max-candidates") == 0 && k + 1 < argc) max_candidates = std::stoi(argv[++k]);
+        else if (std::strcmp(argv[k], "--methods") == 0 && k + 1 < argc) {
+            methods.clear();
+            std::stringstream ss(argv[++k]);
+            for (std::string m; std::getline(ss, m, ',');) methods.push_back(m);
+        } else files.emplace_back(argv[k]);
+    }
+    if (files.empty()) {
+        for (const auto& e : std::filesystem::directory_iterator(SCANPLAN_SCENES))
+            if (e.path().extension() == ".geojson") files.push_back(e.path().string());
+        std::sort(files.begin(), files.end());
+    }
+    std::printf("Table 2 (time limit %.0f s per method; LocalSearch np=2, i=2)\n", time_limit);
+    std::printf("%-14s %6s %4s", "scene", "cands", "sp");
+    for (const auto& m : methods) std::printf(" | %-11s %8s %9s %7s", m.c_str(), "s", "tour", "gap");
+    std::printf("\n");
+    struct redundancy_row {
+        std::string scene;
+        int sp1, sp2, bridges1, bridges2;
+        double tour1, tour2, s1, s2;
+        bool proven1, proven2;
+    };
+    std::vector<redundancy_row> rows;
+    for (const auto& f : files) {
+        const auto s = scanplan::io::read_scene(f);
+        const auto g = scanplan::geometry::compute_scene_geometry(s.description);
+        const int n = static_cast<int>(g.candidates.size());
+        if (n > max_candidates) continue;
+        const std::string name = std::filesystem::path(f).stem().string();
+        std::vector<scanplan::scan::plan> plans;
+        for (const auto& m : methods) {
+            scanplan::scan::plan_options opt;
+            opt.method = m;
+            opt.closed_tour = g.parameters.tour != "open";
+            opt.lim.time_limit_s = time_limit;
+            plans.push_back(scanplan::scan::solve_plan(g, opt));
+        }
+        std::printf("%-14s %6d %4zu", name.c_str(), n, plans.empty() ? 0 : plans.front().standpoints.size());
+        for (std::size_t i = 0; i < methods.size(); ++i)
+            std::printf(" | %-11s %8.1f %9.2f %7s", "", plans[i].time_s, plans[i].tour_length, gap_of(plans[i]).c_str());
+        std::printf("\n");
+        std::fflush(stdout);
+        scanplan::scan::plan_options one, two;
+        one.lim.time_limit_s = two.lim.time_limit_s = time_limit;
+        two.redundancy = 2;
+        const auto p1 = scanplan::scan::solve_plan(g, one), p2 = scanplan::scan::solve_plan(g, two);
+        rows.push_back({name, static_cast<int>(p1.standpoints.size()), static_cast<int>(p2.standpoints.size()),
+                        bridges_of(p1, n), bridges_of(p2, n), p1.tour_length, p2.tour_length, p1.time_s, p2.time_s,
+                        p1.optimal, p2.optimal});
+    }
+    std::printf("\nRedundancy 1 vs 2 (TwoStep; bridges = single registrations whose failure splits the network)\n");
+    std::printf("%-14s | %4s %9s %7s %7s %6s | %4s %9s %7s %7s %6s\n", "scene", "sp", "tour", "bridges", "s", "proven",
+                "sp", "tour", "bridges", "s", "proven");
+    for (const auto& r : rows)
+        std::printf("%-14s | %4d %9.2f %7d %7.1f %6s | %4d %9.2f %7d %7.1f %6s\n", r.scene.c_str(), r.sp1, r.tour1,
+                    r.bridges1, r.s1, r.proven1 ? "yes" : "no", r.sp2, r.tour2, r.bridges2, r.s2, r.proven2 ? "yes" : "no");
+    return 0;
+}

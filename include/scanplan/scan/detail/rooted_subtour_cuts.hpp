@@ -1,0 +1,179 @@
+// Rooted generalized subtour cuts for tours through chosen nodes: a set R
+// known to hold a visited node makes y(delta(S)) >= 2 x_i valid for S outside R.
+#pragma once
+
+#include "../../core/tolerances.hpp"
+#include "../../graph/algorithms.hpp"
+#include "../../mip/separator.hpp"
+
+#include <algorithm>
+#include <numeric>
+#include <span>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace scanplan::scan::detail {
+
+/// Tour nodes 0..k-1 with node columns x and edge columns y (degree rows
+/// y(delta(v)) = 2 x_v in the model). Each root set R holds at least one
+/// visited node in every feasible plan (the depot, a fixed standpoint, or
+/// the observers of a coverage row), so for S disjoint from R and i in S,
+/// y(delta(S)) >= 2 x_i: the tour must leave S to reach R. That is much
+/// stronger than y(delta(S)) >= 2 (x_i + x_j - 1) when the x are fractional.
+/// Separated by max-flow from the contracted R on the support graph; added
+/// in the sparse inside form of the smaller shore (equal by the degree
+/// rows). Only cuts: check() is always true (the tour separator enforces).
+class rooted_subtour_cuts {
+public:
+    rooted_subtour_cuts(int tour_nodes, std::vector<std::pair<int, int>> edges, std::vector<int> node_columns,
+                        std::vector<int> edge_columns, std::vector<std::vector<int>> root_sets, tolerances tol = {})
+        : k_(tour_nodes), edges_(std::move(edges)), node_cols_(std::move(node_columns)),
+          edge_cols_(std::move(edge_columns)), roots_(std::move(root_sets)), tol_(tol) {}
+
+    std::string name() const { return "rooted subtour"; }
+
+    /// Covering-tour cuts too: for two disjoint rows R1, R2 (each holds a
+    /// visited node), y(delta(S)) >= 2 for every S holding R1 and missing R2.
+    void set_rows(std::vector<std::vector<int>> rows) { rows_ = std::move(rows); }
+    bool check(std::span<const double>) const { return true; }
+    void enforce(const mip::separation_point&, mip::cut_sink&) {}
+
+    void separate(const mip::separation_point& p, mip::cut_sink& sink) {
+        if (roots_.empty() || k_ < 2) return;
+        const auto& x = p.x;
+        std::vector<graph::weighted_edge> support;
+        for (std::size_t e = 0; e < edges_.size(); ++e) {
+            const double v = x[edge_cols_[e]];
+            if (v > 1e-9) support.push_back({edges_[e].first, edges_[e].second, v});
+        }
+        separate_row_pairs(x, support, p.depth, sink);
+        int flows = 0;
+        const int max_flows = p.depth == 0 ? 48 : 8;
+        for (const auto& R : roots_) {
+            std::vector<int> map(k_), in_root(k_, 0);
+            for (int v : R) in_root[v] = 1;
+            int next = 1;
+            for (int v = 0; v < k_; ++v) map[v] = in_root[v] ? 0 : next++;
+            std::vector<graph::weighted_edge> g;
+            for (const auto& e : support)
+                if (map[e.u] != map[e.v]) g.push_back({map[e.u], map[e.v], e.w});
+            std::vector<int> targets;
+            for (int v = 0; v < k_; ++v)
+                if (!in_root[v] && x[node_cols_[v]] > 0.01) targets.push_back(v);
+            std::stable_sort(targets.begin(), targets.end(),
+                             [&](int a, int b) { return x[node_cols_[a]] > x[node_cols_[b]]; });
+            std::vector<char> done(k_, 0);
+            for (int i : targets) {
+                if (done[i]) continue;
+                if (flows++ >= max_flows) return;
+                const double need = 2.0 * x[node_cols_[i]];
+                const graph::cut_side c = graph::min_st_cut(next, g, 0, map[i], tol_);
+                if (!(c.value < need - 1e-4 * std::max(1.0, need))) continue;
+                std::vector<char> root_side(k_, 0);
+                {
+                    std::vector<char> side_mapped(next, 0);
+                    for (int v : c.side) side_mapped[v] = 1;
+                    for (int v = 0; v < k_; ++v) root_side[v] = side_mapped[map[v]];
+                }
+                // S = the non-root side (holds i), Q = the root side. By the degree rows
+                // y(delta(S)) = 2 x(S) - 2 y(E(S)) = 2 x(Q) - 2 y(E(Q)), so the cut is
+                // y(E(S)) <= x(S - i)  or  y(E(Q)) <= x(Q) - x_i: the one on the smaller side.
+                int s_size = 0;
+                for (int v = 0; v < k_; ++v) s_size += root_side[v] ? 0 : 1;
+                const bool use_s = s_size <= k_ - s_size;
+                std::vector<char> in_t(k_, 0);
+                for (int v = 0; v < k_; ++v) in_t[v] = use_s ? !root_side[v] : root_side[v];
+                for (int v = 0; v < k_; ++v)
+                    if (!root_side[v]) done[v] = 1; // one cut per shore
+                mip::cut cut;
+                for (std::size_t e = 0; e < edges_.size(); ++e)
+                    if (in_t[edges_[e].first] && in_t[edges_[e].second]) {
+                        cut.index.push_back(edge_cols_[e]);
+                        cut.value.push_back(1.0);
+                    }
+                for (int v = 0; v < k_; ++v)
+                    if (in_t[v] && v != i) {
+                        cut.index.push_back(node_cols_[v]);
+                        cut.value.push_back(-1.0);
+                    }
+                if (!use_s) {
+                    cut.index.push_back(node_cols_[i]);
+                    cut.value.push_back(1.0);
+                }
+                cut.lower = -lp::inf;
+                cut.upper = 0.0;
+                sink.add(std::move(cut));
+            }
+        }
+    }
+
+private:
+    /// Adds y(E(T)) <= x(T) - 1 for the smaller shore T of a cut S | rest that
+    /// every tour must cross twice (equal to y(delta(S)) >= 2 by the degree rows).
+    void add_cross_twice(std::span<const double>, const std::vector<char>& in_s, mip::cut_sink& sink) {
+        int s_size = 0;
+        for (int v = 0; v < k_; ++v) s_size += in_s[v] ? 1 : 0;
+        const bool use_s = s_size <= k_ - s_size;
+        mip::cut cut;
+        for (std::size_t e = 0; e < edges_.size(); ++e)
+            if ((in_s[edges_[e].first] != 0) == use_s && (in_s[edges_[e].second] != 0) == use_s) {
+                cut.index.push_back(edge_cols_[e]);
+                cut.value.push_back(1.0);
+            }
+        for (int v = 0; v < k_; ++v)
+            if ((in_s[v] != 0) == use_s) {
+                cut.index.push_back(node_cols_[v]);
+                cut.value.push_back(-1.0);
+            }
+        cut.lower = -lp::inf;
+        cut.upper = -1.0;
+        sink.add(std::move(cut));
+    }
+
+    void separate_row_pairs(std::span<const double> x, const std::vector<graph::weighted_edge>& support, int depth,
+                            mip::cut_sink& sink) {
+        if (rows_.size() < 2) return;
+        const int max_flows = depth == 0 ? 200 : 20;
+        int flows = 0, added = 0;
+        std::vector<int> order(rows_.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rows_[a].size() < rows_[b].size(); });
+        for (std::size_t a = 0; a < std::min<std::size_t>(3, order.size()); ++a) {
+            const auto& R1 = rows_[order[a]];
+            std::vector<char> in1(k_, 0);
+            for (int v : R1) in1[v] = 1;
+            for (std::size_t b = 0; b < rows_.size(); ++b) {
+                const auto& R2 = rows_[b];
+                if (std::any_of(R2.begin(), R2.end(), [&](int v) { return in1[v] != 0; })) continue;
+                if (flows++ >= max_flows || added >= 40) return;
+                std::vector<int> map(k_);
+                std::vector<char> in2(k_, 0);
+                for (int v : R2) in2[v] = 1;
+                int next = 2;
+                for (int v = 0; v < k_; ++v) map[v] = in1[v] ? 0 : in2[v] ? 1 : next++;
+                std::vector<graph::weighted_edge> g;
+                for (const auto& e : support)
+                    if (map[e.u] != map[e.v]) g.push_back({map[e.u], map[e.v], e.w});
+                const graph::cut_side c = graph::min_st_cut(next, g, 0, 1, tol_);
+                if (!(c.value < 2.0 - 1e-4)) continue;
+                std::vector<char> side_mapped(next, 0), in_s(k_, 0);
+                for (int v : c.side) side_mapped[v] = 1;
+                for (int v = 0; v < k_; ++v) in_s[v] = side_mapped[map[v]];
+                add_cross_twice(x, in_s, sink);
+                ++added;
+            }
+        }
+    }
+
+    std::vector<std::vector<int>> rows_;
+    int k_;
+    std::vector<std::pair<int, int>> edges_;
+    std::vector<int> node_cols_, edge_cols_;
+    std::vector<std::vector<int>> roots_;
+    tolerances tol_;
+};
+
+static_assert(mip::separator<rooted_subtour_cuts>);
+
+} // namespace scanplan::scan::detail

@@ -1,0 +1,171 @@
+// Plans on the shipped real scenes, checked independently of the planner:
+// coverage by ray tests, registrable connected networks, routes in the free space.
+#include <doctest/doctest.h>
+
+#include "../support/independent_checks.hpp"
+
+#include <scanplan/geometry/compute_scene_geometry.hpp>
+#include <scanplan/graph/algorithms.hpp>
+#include <scanplan/io/scene.hpp>
+#include <scanplan/scan/planner.hpp>
+
+#include <algorithm>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+using namespace scanplan;
+namespace g = scanplan::geometry;
+
+namespace {
+
+const g::scene_geometry& scene(const std::string& name) {
+    static std::map<std::string, g::scene_geometry> cache;
+    auto it = cache.find(name);
+    if (it == cache.end()) {
+        const auto s = io::read_scene(std::string(SCANPLAN_TEST_DATA) + "/scenes/" + name + ".geojson");
+        it = cache.emplace(name, g::compute_scene_geometry(s.description)).first;
+    }
+    return it->second;
+}
+
+/// Every property a plan must have, checked from the scene's definition.
+void check_plan(const g::scene_geometry& geo, const scan::plan& p, int redundancy, bool closed) {
+    REQUIRE_FALSE(p.standpoints.empty());
+    const int n = static_cast<int>(geo.candidates.size());
+    std::vector<char> on(n, 0);
+    for (int v : p.standpoints) {
+        REQUIRE(v >= 0);
+        REQUIRE(v < n);
+        CHECK_MESSAGE(!on[v], "standpoint " << v << " visited twice");
+        on[v] = 1;
+    }
+    for (int f : geo.fixed) CHECK(on[f]);
+    // Coverage: every coverable segment is observed by a standpoint, by the
+    // coverage rows and, independently, by a ray test at its midpoint.
+    double missed_exact = 0, missed_ray = 0;
+    for (const auto& s : geo.segments) {
+        if (std::none_of(s.observers.begin(), s.observers.end(), [&](int v) { return on[v] != 0; }))
+            missed_exact += s.length;
+        const double t = 0.5 * (s.t0 + s.t1);
+        if (std::none_of(p.standpoints.begin(), p.standpoints.end(),
+                         [&](int v) { return test_support::ray_sees(geo, geo.candidates[v], s.wall, t); }))
+            missed_ray += s.length;
+    }
+    CHECK(missed_exact == 0.0);
+    CHECK(missed_ray <= 0.005 * geo.coverable_length); // critical-point rounding only
+    // Registration: every link registrable by the spec's rule, every registrable standpoint pair linked.
+    std::set<std::pair<int, int>> registrable;
+    for (const auto& o : geo.overlaps)
+        if (on[o.p] && on[o.q] && o.wall >= geo.parameters.min_wall_overlap && o.floor >= geo.parameters.min_floor_overlap)
+            registrable.insert({std::min(o.p, o.q), std::max(o.p, o.q)});
+    std::set<std::pair<int, int>> links;
+    for (const auto& l : p.registration) links.insert({l.a, l.b});
+    CHECK(links == registrable);
+    std::vector<std::pair<int, int>> edges(links.begin(), links.end());
+    std::vector<graph::weighted_edge> weighted;
+    for (auto [a, b] : edges) weighted.push_back({a, b, 1.0});
+    int components = 0;
+    for (const auto& c : graph::components(n, weighted, 0.5))
+        if (on[c.front()] || std::any_of(c.begin(), c.end(), [&](int v) { return on[v] != 0; })) ++components;
+    CHECK(components == 1);
+    if (redundancy == 2) { // after pruning the pendant standpoints once, no bridge is left
+        std::vector<int> degree(n, 0);
+        for (auto [a, b] : edges) ++degree[a], ++degree[b];
+        std::vector<std::pair<int, int>> kept;
+        for (auto [a, b] : edges)
+            if (degree[a] >= 2 && degree[b] >= 2) kept.emplace_back(a, b);
+        CHECK(graph::bridges(n, kept).empty());
+    }
+    // Route: the geodesic paths between consecutive standpoints stay in P, outside
+    // the restricted areas, cross no wall, and add up to the reported length.
+    double length = 0;
+    const std::size_t legs = closed ? p.standpoints.size() : p.standpoints.size() - 1;
+    for (std::size_t s = 0; s < legs && p.standpoints.size() > 1; ++s) {
+        const int a = p.standpoints[s], b = p.standpoints[(s + 1) % p.standpoints.size()];
+        const auto path = geo.routes.path(a, b);
+        REQUIRE(path.size() >= 2);
+        for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+            length += g::distance(path[i], path[i + 1]);
+            const g::point mid = 0.5 * (path[i] + path[i + 1]);
+            CHECK(test_support::in_polygon(geo.region, mid));
+            for (const auto& r : geo.restricted) CHECK_FALSE(test_support::in_polygon(r, mid));
+            for (const auto& w : geo.walls) {
+                auto sign = [](double v) { return (v > 1e-9) - (v < -1e-9); };
+                const int o1 = sign(g::cross(path[i + 1] - path[i], w.a - path[i])),
+                          o2 = sign(g::cross(path[i + 1] - path[i], w.b - path[i]));
+                const int o3 = sign(g::cross(w.b - w.a, path[i] - w.a)), o4 = sign(g::cross(w.b - w.a, path[i + 1] - w.a));
+                CHECK_FALSE((o1 * o2 < 0 && o3 * o4 < 0));
+            }
+        }
+    }
+    CHECK(p.tour_length == doctest::Approx(length).epsilon(1e-6));
+}
+
+void check_methods(const std::string& name, double time_limit) {
+    const auto& geo = scene(name);
+    for (int k : {1, 2}) {
+        CAPTURE(name);
+        CAPTURE(k);
+        scan::plan_options opt;
+        opt.redundancy = k;
+        opt.lim.time_limit_s = time_limit;
+        const scan::plan two = scan::solve_plan(geo, opt);
+        REQUIRE(!two.standpoints.empty());
+        check_plan(geo, two, k, true);
+        for (const char* method : {"localsearch", "onestep", "ls+onestep"}) {
+            CAPTURE(method);
+            opt.method = method;
+            const scan::plan p = scan::solve_plan(geo, opt);
+            check_plan(geo, p, k, true);
+            if (two.optimal) CHECK(p.standpoints.size() == two.standpoints.size());
+            CHECK(p.standpoints.size() <= two.standpoints.size());
+            if (p.standpoints.size() == two.standpoints.size()) CHECK(p.tour_length <= two.tour_length + 1e-6);
+            if (p.optimal) CHECK(p.gap <= 1e-4);
+        }
+    }
+}
+
+} // namespace
+
+TEST_CASE("plans on waterloo_a: every method and redundancy 1 and 2 pass the independent checks") {
+    check_methods("waterloo_a", 20.0);
+}
+
+TEST_CASE("the default and paper formulations agree on waterloo_c's fewest standpoints") {
+    const auto& geo = scene("waterloo_c");
+    scan::plan_options def, paper;
+    paper.formulation = "paper";
+    def.lim.time_limit_s = paper.lim.time_limit_s = 60.0;
+    const scan::plan a = scan::solve_plan(geo, def), b = scan::solve_plan(geo, paper);
+    REQUIRE(a.optimal);
+    check_plan(geo, a, 1, true);
+    check_plan(geo, b, 1, true);
+    if (b.optimal) {
+        CHECK(a.standpoints.size() == b.standpoints.size());
+    } else { // the weaker flow formulation may stop at the limit: it must not beat the proven optimum
+        CHECK(b.standpoints.size() >= a.standpoints.size());
+        CHECK(b.bound_standpoints <= a.standpoints.size() + 1e-6);
+    }
+}
+
+TEST_CASE("open routes on waterloo_c: TwoStep and LocalSearch paths") {
+    const auto& geo = scene("waterloo_c");
+    scan::plan_options opt;
+    opt.closed_tour = false;
+    opt.lim.time_limit_s = 30.0;
+    const scan::plan two = scan::solve_plan(geo, opt);
+    check_plan(geo, two, 1, false);
+    opt.method = "localsearch";
+    const scan::plan ls = scan::solve_plan(geo, opt);
+    check_plan(geo, ls, 1, false);
+    CHECK(ls.standpoints.size() <= two.standpoints.size());
+    CHECK(ls.tour_length <= two.tour_length + 1e-6);
+}
+
+TEST_SUITE("long") {
+    TEST_CASE("plans on the other real scenes of up to 660 candidates pass the independent checks") {
+        for (const char* name : {"waterloo_c", "mlstruct_302", "mlstruct_748", "bavaria_block"}) check_methods(name, 120.0);
+    }
+}

@@ -1,0 +1,54 @@
+// Independent checks for tests: wall visibility by direct ray tests in
+// doubles (the definition, not the algorithm) and point-in-polygon.
+#pragma once
+
+#include <scanplan/geometry/scene_geometry.hpp>
+
+#include <cmath>
+#include <numbers>
+
+namespace scanplan::test_support {
+
+/// Does a scanner at p observe the point at t metres along wall `wall_id`:
+/// facing side, range annulus, incidence, and no other wall crossing the sight line.
+inline bool ray_sees(const geometry::scene_geometry& geo, geometry::point p, int wall_id, double t) {
+    namespace g = scanplan::geometry;
+    const auto& w = geo.walls[wall_id];
+    const auto& par = geo.parameters;
+    const g::point u = (1.0 / w.length) * (w.b - w.a);
+    const g::point r = w.a + t * u;
+    const double d = g::cross(u, p - w.a);
+    if (!(d > 0)) return false;
+    const double dist = g::distance(p, r);
+    if (dist < par.min_range || dist > par.max_range) return false;
+    if (std::abs(g::dot(r - p, u)) > d * std::tan(par.max_incidence_deg * std::numbers::pi / 180)) return false;
+    auto sign = [](double v) { return (v > 0) - (v < 0); };
+    for (std::size_t k = 0; k < geo.walls.size(); ++k) {
+        if (static_cast<int>(k) == wall_id) continue;
+        const auto& e = geo.walls[k];
+        const int o1 = sign(g::cross(r - p, e.a - p)), o2 = sign(g::cross(r - p, e.b - p));
+        const int o3 = sign(g::cross(e.b - e.a, p - e.a)), o4 = sign(g::cross(e.b - e.a, r - e.a));
+        if (o1 * o2 < 0 && o3 * o4 < 0) return false; // the open segment p-r crosses wall k
+    }
+    return true;
+}
+
+/// Even-odd point-in-ring test.
+inline bool in_ring(const geometry::ring& r, geometry::point q) {
+    bool in = false;
+    for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
+        const auto& a = r[i];
+        const auto& b = r[j];
+        if ((a.y > q.y) != (b.y > q.y) && q.x < (b.x - a.x) * (q.y - a.y) / (b.y - a.y) + a.x) in = !in;
+    }
+    return in;
+}
+
+inline bool in_polygon(const geometry::polygon& p, geometry::point q) {
+    if (!in_ring(p.outer, q)) return false;
+    for (const auto& h : p.holes)
+        if (in_ring(h, q)) return false;
+    return true;
+}
+
+} // namespace scanplan::test_support
