@@ -9,6 +9,7 @@
 #include "../support/known_answers.hpp"
 #include "../support/run_process.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -230,5 +231,45 @@ TEST_CASE("a scene that is not JSON is bad input") {
     const auto r = run("inspect " + scanplan::test::data_path("bad/mps_garbage.mps"));
     CHECK(r.exit_code == 2);
     CHECK(r.out.find("mps_garbage.mps") != std::string::npos);
+}
+#endif
+
+#ifdef SCANPLAN_CLI
+TEST_CASE("an infeasible scene is explained: conflict walls, components, and overlaps that make it feasible") {
+    // The bundled office at overlaps no pair of standpoints can reach: no registrable pair, and no
+    // single standpoint sees every wall.
+    const std::string path = "/tmp/scanplan_cli_infeasible_scene.geojson";
+    std::remove(path.c_str());
+    const auto r = run_stdout("plan --min-wall-overlap 500 --min-floor-overlap 500 --quiet -o " + path);
+    CHECK(r.exit_code == 3);
+    std::ifstream in(path);
+    REQUIRE(in.good());
+    const auto plan = nlohmann::json::parse(in);
+    const auto& s = plan["summary"];
+    CHECK(s["status"] == "infeasible");
+    CHECK_FALSE(s["reason"].get<std::string>().empty());
+    int conflicts = 0, standpoints = 0;
+    for (const auto& f : plan["features"]) {
+        if (f["properties"]["role"] == "conflict") {
+            ++conflicts;
+            CHECK(f["properties"]["length"].get<double>() > 0.0);
+            CHECK(f["properties"]["components"].size() >= 2);
+        }
+        if (f["properties"]["role"] == "standpoint") ++standpoints;
+    }
+    CHECK(conflicts == 1);
+    CHECK(standpoints == 0);
+    // The suggested overlaps really make the scene feasible.
+    REQUIRE(s["feasible_overlaps"].is_object());
+    const double wall = s["feasible_overlaps"]["min_wall_overlap"].get<double>();
+    const double floor = s["feasible_overlaps"]["min_floor_overlap"].get<double>();
+    CHECK(wall < 500.0);
+    CHECK(floor < 500.0);
+    char flags[128];
+    std::snprintf(flags, sizeof flags, "plan --min-wall-overlap %.6f --min-floor-overlap %.6f --json --quiet",
+                  std::max(0.0, wall - 1e-5), std::max(0.0, floor - 1e-5)); // below the printed rounding
+    const auto ok = run_stdout(flags);
+    CHECK(ok.exit_code == 0);
+    std::remove(path.c_str());
 }
 #endif
