@@ -576,7 +576,7 @@ private:
     termination limit_reached(const deadline& clock) const {
         if (stats_.iterations >= opt_.lim.iteration_limit) return termination::iteration_limit;
         if (clock.stop_requested()) return termination::interrupted;
-        if ((stats_.iterations & 15) == 0 && clock.time_up()) return termination::time_limit;
+        if (clock.time_up()) return termination::time_limit; // every iteration: one can take seconds on large LPs
         return termination::not_solved;
     }
 
