@@ -5,6 +5,7 @@
 #include <scanplan/graph/algorithms.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <utility>
 #include <vector>
@@ -74,6 +75,12 @@ TEST_CASE("graph s-t minimum cut values and shores") {
     const auto d = graph::min_st_cut(4, dis, 0, 3);
     CHECK(d.value == 0.0);
     CHECK(d.side == std::vector<int>{0, 1});
+    // Only zero-weight edges (no arc at all in the flow network): value 0, the
+    // shore is s alone. Boost's push-relabel asserts on such networks.
+    const std::vector<weighted_edge> zero = {{0, 2, 0.0}, {1, 2, 0.0}};
+    const auto z = graph::min_st_cut(3, zero, 0, 2);
+    CHECK(z.value == 0.0);
+    CHECK(z.side == std::vector<int>{0});
     // A path: the weakest link.
     const std::vector<weighted_edge> path = {{0, 1, 0.7}, {1, 2, 0.2}, {2, 3, 0.9}};
     const auto p = graph::min_st_cut(4, path, 0, 3);
@@ -167,4 +174,61 @@ TEST_CASE("graph minimum vertex cut: a diamond and a ladder, by hand") {
     const auto c4 = graph::min_vertex_cut(5, path, w3, 0, 4);
     CHECK(c4.value == doctest::Approx(0.9));
     CHECK(c4.nodes == std::vector<int>{1});
+}
+
+TEST_CASE("graph minimum vertex cuts agree with enumeration of all separators on random graphs") {
+    // Sparse graphs with zero weights and disconnected terminals included.
+    unsigned s = 4242;
+    auto rnd = [&s](int m) {
+        s = s * 1103515245u + 12345u;
+        return static_cast<int>((s >> 16) % static_cast<unsigned>(m));
+    };
+    for (int trial = 0; trial < 300; ++trial) {
+        const int n = 2 + rnd(7), t = n - 1, sparsity = 1 + rnd(4);
+        std::vector<std::pair<int, int>> e;
+        for (int i = 0; i < n; ++i)
+            for (int j = i + 1; j < n; ++j)
+                if (rnd(sparsity + 1) == 0) e.emplace_back(i, j);
+        std::vector<double> w(static_cast<std::size_t>(n));
+        for (double& x : w) x = rnd(4) * 0.3;
+        double best = std::numeric_limits<double>::infinity();
+        for (unsigned cut = 0; cut < (1u << n); ++cut) {
+            if ((cut & 1u) || (cut >> t & 1u)) continue;
+            std::vector<char> seen(static_cast<std::size_t>(n), 0);
+            std::vector<int> queue{0};
+            seen[0] = 1;
+            for (std::size_t h = 0; h < queue.size(); ++h)
+                for (const auto& [a, b] : e) {
+                    const int o = a == queue[h] ? b : b == queue[h] ? a : -1;
+                    if (o >= 0 && !seen[o] && !(cut >> o & 1u)) seen[o] = 1, queue.push_back(o);
+                }
+            if (seen[t]) continue;
+            double x = 0;
+            for (int k = 0; k < n; ++k)
+                if (cut >> k & 1u) x += w[k];
+            best = std::min(best, x);
+        }
+        CAPTURE(trial);
+        const auto c = graph::min_vertex_cut(n, e, w, 0, t);
+        if (std::isinf(best)) {
+            CHECK(std::isinf(c.value));
+        } else {
+            CHECK(c.value == doctest::Approx(best));
+            unsigned cut = 0; // the reported separator really separates, at its value
+            double sum = 0;
+            for (int v : c.nodes) cut |= 1u << v, sum += w[v];
+            CHECK(sum == doctest::Approx(c.value));
+            CHECK(!(cut & 1u));
+            CHECK(!(cut >> t & 1u));
+            std::vector<char> seen(static_cast<std::size_t>(n), 0);
+            std::vector<int> queue{0};
+            seen[0] = 1;
+            for (std::size_t h = 0; h < queue.size(); ++h)
+                for (const auto& [a, b] : e) {
+                    const int o = a == queue[h] ? b : b == queue[h] ? a : -1;
+                    if (o >= 0 && !seen[o] && !(cut >> o & 1u)) seen[o] = 1, queue.push_back(o);
+                }
+            CHECK(!seen[t]);
+        }
+    }
 }

@@ -6,10 +6,10 @@
 #include "../core/tolerances.hpp"
 #include "detail/boost_graphs.hpp"
 #include "detail/bridges.hpp"
+#include "detail/max_flow.hpp"
 
 #include <boost/graph/connected_components.hpp>
 #include <boost/graph/one_bit_color_map.hpp>
-#include <boost/graph/push_relabel_max_flow.hpp>
 #include <boost/graph/stoer_wagner_min_cut.hpp>
 
 #include <algorithm>
@@ -115,7 +115,7 @@ inline cut_side min_st_cut(int n, std::span<const weighted_edge> edges, int s, i
     detail::check_node(n, s, "graph::min_st_cut");
     detail::check_node(n, t, "graph::min_st_cut");
     if (s == t) throw invalid_argument("graph.min_cut_terminals", "graph::min_st_cut: s and t are the same node");
-    detail::flow_graph g(static_cast<std::size_t>(n));
+    detail::flow_network g(static_cast<std::size_t>(n));
     double total = 0.0;
     for (const weighted_edge& e : edges) {
         detail::check_node(n, e.u, "graph::min_st_cut");
@@ -124,42 +124,17 @@ inline cut_side min_st_cut(int n, std::span<const weighted_edge> edges, int s, i
         if (e.u != e.v) total += e.w;
     }
     const double scale = detail::flow_scale(total);
-    auto add_arc = [&g](int a, int b, std::int64_t cap) {
-        const auto e = boost::add_edge(a, b, g).first;
-        const auto r = boost::add_edge(b, a, g).first;
-        g[e].capacity = cap;
-        g[r].capacity = 0;
-        g[e].reverse = r;
-        g[r].reverse = e;
-    };
     for (const weighted_edge& e : edges) {
         const std::int64_t cap = detail::to_fixed(e.w, scale);
         if (e.u == e.v || cap == 0) continue;
-        add_arc(e.u, e.v, cap);
-        add_arc(e.v, e.u, cap);
+        g.add_arc(e.u, e.v, cap);
+        g.add_arc(e.v, e.u, cap);
     }
-    boost::push_relabel_max_flow(g, static_cast<std::size_t>(s), static_cast<std::size_t>(t),
-                                 boost::capacity_map(boost::get(&detail::flow_arc::capacity, g))
-                                     .residual_capacity_map(boost::get(&detail::flow_arc::residual, g))
-                                     .reverse_edge_map(boost::get(&detail::flow_arc::reverse, g))
-                                     .vertex_index_map(boost::get(boost::vertex_index, g)));
+    g.max_flow(s, t);
     const double saturated = tol.zero * std::max(1.0, total) * scale;
-    std::vector<char> in_side(static_cast<std::size_t>(n), 0);
-    auto reach = [&](bool avoid_t) { // breadth-first search over unsaturated arcs
-        std::fill(in_side.begin(), in_side.end(), 0);
-        std::vector<int> queue{s};
-        in_side[s] = 1;
-        for (std::size_t head = 0; head < queue.size(); ++head)
-            for (auto [it, end] = boost::out_edges(static_cast<std::size_t>(queue[head]), g); it != end; ++it) {
-                const auto w = static_cast<int>(boost::target(*it, g));
-                if (!in_side[w] && !(avoid_t && w == t) && static_cast<double>(g[*it].residual) > saturated) {
-                    in_side[w] = 1;
-                    queue.push_back(w);
-                }
-            }
-    };
-    reach(false);
-    if (in_side[t]) reach(true); // only after numerical trouble: still an s-t cut, weighed exactly below
+    std::vector<char> in_side = g.residual_shore(s, saturated);
+    // t reached only after numerical trouble: still an s-t cut, weighed exactly below.
+    if (in_side[static_cast<std::size_t>(t)]) in_side = g.residual_shore(s, saturated, t);
     cut_side c{cut_weight(edges, in_side), {}};
     for (int v = 0; v < n; ++v)
         if (in_side[v]) c.side.push_back(v);
@@ -188,7 +163,7 @@ inline vertex_cut min_vertex_cut(int n, std::span<const std::pair<int, int>> edg
         detail::check_node(n, v, "graph::min_vertex_cut");
         if ((u == s && v == t) || (u == t && v == s)) return {std::numeric_limits<double>::infinity(), {}};
     }
-    detail::flow_graph g(static_cast<std::size_t>(2 * n));
+    detail::flow_network g(static_cast<std::size_t>(2 * n));
     double total = 0.0;
     for (int v = 0; v < n; ++v) {
         detail::check_weight(weight[v], "graph::min_vertex_cut");
@@ -196,38 +171,15 @@ inline vertex_cut min_vertex_cut(int n, std::span<const std::pair<int, int>> edg
     }
     const double scale = detail::flow_scale(total + 1.0);
     const std::int64_t big = detail::to_fixed(total + 1.0, scale) + 1; // more than any separator
-    auto add_arc = [&g](int a, int b, std::int64_t cap) {
-        const auto e = boost::add_edge(a, b, g).first;
-        const auto r = boost::add_edge(b, a, g).first;
-        g[e].capacity = cap;
-        g[r].capacity = 0;
-        g[e].reverse = r;
-        g[r].reverse = e;
-    };
-    for (int v = 0; v < n; ++v) add_arc(2 * v, 2 * v + 1, (v == s || v == t) ? big : detail::to_fixed(weight[v], scale));
+    for (int v = 0; v < n; ++v) g.add_arc(2 * v, 2 * v + 1, (v == s || v == t) ? big : detail::to_fixed(weight[v], scale));
     for (const auto& [u, v] : edges) {
         if (u == v) continue;
-        add_arc(2 * u + 1, 2 * v, big);
-        add_arc(2 * v + 1, 2 * u, big);
+        g.add_arc(2 * u + 1, 2 * v, big);
+        g.add_arc(2 * v + 1, 2 * u, big);
     }
     const int source = 2 * s + 1, sink = 2 * t;
-    boost::push_relabel_max_flow(g, static_cast<std::size_t>(source), static_cast<std::size_t>(sink),
-                                 boost::capacity_map(boost::get(&detail::flow_arc::capacity, g))
-                                     .residual_capacity_map(boost::get(&detail::flow_arc::residual, g))
-                                     .reverse_edge_map(boost::get(&detail::flow_arc::reverse, g))
-                                     .vertex_index_map(boost::get(boost::vertex_index, g)));
-    const double saturated = tol.zero * std::max(1.0, total) * scale;
-    std::vector<char> reached(static_cast<std::size_t>(2 * n), 0);
-    std::vector<int> queue{source};
-    reached[source] = 1;
-    for (std::size_t head = 0; head < queue.size(); ++head)
-        for (auto [it, end] = boost::out_edges(static_cast<std::size_t>(queue[head]), g); it != end; ++it) {
-            const auto w = static_cast<int>(boost::target(*it, g));
-            if (!reached[w] && w != sink && static_cast<double>(g[*it].residual) > saturated) {
-                reached[w] = 1;
-                queue.push_back(w);
-            }
-        }
+    g.max_flow(source, sink);
+    const std::vector<char> reached = g.residual_shore(source, tol.zero * std::max(1.0, total) * scale, sink);
     // The separator: nodes whose in-copy is reached and whose out-copy is not.
     vertex_cut c{0.0, {}};
     for (int v = 0; v < n; ++v)
