@@ -5,6 +5,7 @@
 #include "args.hpp"
 #include "exit_codes.hpp"
 #include "scene_flags.hpp"
+#include "strict_coverage.hpp"
 
 #include <scanplan/geometry.hpp>
 #include <scanplan/io/scene.hpp>
@@ -135,6 +136,7 @@ inline int inspect_command(int argc, char** argv, const std::atomic<bool>& stop)
         std::cerr << "scanplan: inspect interrupted\n";
         return exit_stopped;
     }
+    if (a.has("--strict")) detail::require_coverable(scene, g);
     if (g.candidates.empty()) {
         // Nothing to plan from: say why rather than report an empty geometry.
         const auto& p = g.parameters;

@@ -7,6 +7,7 @@
 #include "exit_codes.hpp"
 #include "model_export.hpp"
 #include "scene_flags.hpp"
+#include "strict_coverage.hpp"
 
 #include <scanplan/core/status.hpp>
 #include <scanplan/geometry.hpp>
@@ -110,6 +111,7 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
         std::cerr << "scanplan: plan interrupted while computing the geometry; nothing written\n";
         return exit_stopped;
     }
+    if (a.has("--strict")) detail::require_coverable(scene, g);
     if (!quiet) {
         for (const auto& w : g.warnings) std::fprintf(stderr, "scanplan: warning: %s\n", w.c_str());
         std::fprintf(stderr, "scanplan: geometry: %zu candidates, %zu coverage segments, %zu registrability edges, %.2f m uncoverable (%.2f s)\n",

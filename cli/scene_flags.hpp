@@ -23,8 +23,9 @@ inline std::set<std::string> parameter_flags() {
             "--min-normal-eigenvalue"};
 }
 
-/// The parameter flags without a value.
-inline std::set<std::string> parameter_switches() { return {"--observe-floor"}; }
+/// The parameter flags without a value (--strict: uncoverable walls are an
+/// error, see strict_coverage.hpp).
+inline std::set<std::string> parameter_switches() { return {"--observe-floor", "--strict"}; }
 
 /// `base` plus `more` (to build the flag sets of a command).
 inline std::set<std::string> with(std::set<std::string> base, const std::set<std::string>& more) {
@@ -36,6 +37,7 @@ inline constexpr const char* parameter_flags_usage =
     "  --grid-size G --min-range D --max-range D --max-incidence DEG --min-wall-overlap L\n"
     "  --min-floor-overlap A --clearance C --redundancy K --tour closed|open --observe-floor\n"
     "                  override the scene's parameters\n"
+    "  --strict        wall parts that no candidate observes are an error (listed), not a count\n"
     "  --registrability overlap|normals --min-normal-eigenvalue M\n"
     "                  registrability rule: overlap (the spec's, default) or normals, which\n"
     "                  also needs lambda_min(normal scatter) >= M m (default M = 0.1 L_min)\n";

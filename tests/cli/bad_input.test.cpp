@@ -22,7 +22,7 @@ struct expected_row {
     std::string id, message;
 };
 
-/// EXPECTED.tsv: file, command (inspect|solve|tsp), exit code, error id, and the
+/// EXPECTED.tsv: file, command (inspect|inspect --strict|plan --strict|solve|tsp), exit code, error id, and the
 /// text that must follow "[id] PATH" in the message (the line or feature, and the reason).
 std::vector<expected_row> expected_rows() {
     std::ifstream in(scanplan::test::data_path("bad/EXPECTED.tsv"));
@@ -63,8 +63,10 @@ TEST_CASE("bad-input corpus: exit code, stable id, file and reason, no crash, no
         const std::string path = scanplan::test::data_path("bad/" + row.file);
         REQUIRE(std::filesystem::exists(path));
         std::string arguments;
-        if (row.command == "inspect") {
-            arguments = "inspect " + path + " --json --svg " + out_path; // --svg is inspect's output file
+        if (row.command == "inspect" || row.command == "inspect --strict") {
+            arguments = "inspect " + path + row.command.substr(7) + " --json --svg " + out_path; // --svg is inspect's output file
+        } else if (row.command == "plan --strict") {
+            arguments = "plan " + path + " --strict --json --quiet -o " + out_path;
         } else {
             REQUIRE((row.command == "solve" || row.command == "tsp"));
             arguments = row.command + " " + path + " --json";
