@@ -1,10 +1,9 @@
 #!/usr/bin/env bash
 # Builds the unit tests with AddressSanitizer and UndefinedBehaviorSanitizer
-# (-O1, line tables) in build-asan and runs them (ctest -LE long). NDEBUG: Boost's
-# push_relabel_max_flow asserts is_flow() and that assertion fails on our cut tests
-# (under investigation; the cut values are checked against enumeration in the tests).
+# (-O1, line tables, assertions on: Boost's and Eigen's too) in build-asan and
+# runs them (ctest -LE long).
 # Default scope "engine": scanplan_tests without the CLI (core, lp, mip, model,
-# io, graph, scan on hand-built scenes): what CI runs. --all adds the CGAL
+# io, graph, scan on hand-built scenes): what .ci/run runs. --all adds the CGAL
 # geometry tests and the CLI (about 40 more minutes on 2 cores).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
@@ -21,7 +20,7 @@ if [ "$scope" = engine ]; then
 fi
 cmake -S "$root" -B "$build" \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
   -DCMAKE_CXX_FLAGS="$sanitize" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
   -DSCANPLAN_BUILD_EXAMPLES=OFF -DSCANPLAN_BUILD_FUZZERS=OFF -DSCANPLAN_BUILD_CLI="$cli"
