@@ -48,6 +48,20 @@ bool covers(const geometry::scene_geometry& g, const std::vector<int>& chosen) {
     return true;
 }
 
+/// What every plan must be on a grid scene: each standpoint once, covering,
+/// connected, and its tour length the sum of its legs.
+void check_valid_plan(const geometry::scene_geometry& g, const scan::plan& p, bool closed = true) {
+    std::vector<int> chosen = p.standpoints;
+    std::sort(chosen.begin(), chosen.end());
+    CHECK(std::adjacent_find(chosen.begin(), chosen.end()) == chosen.end());
+    CHECK(covers(g, chosen));
+    CHECK(connected(g, chosen));
+    double len = 0;
+    for (std::size_t s = 0; s + 1 < p.standpoints.size(); ++s) len += g.routes(p.standpoints[s], p.standpoints[s + 1]);
+    if (closed && p.standpoints.size() > 1) len += g.routes(p.standpoints.back(), p.standpoints.front());
+    CHECK(p.tour_length == doctest::Approx(len));
+}
+
 /// Brute force: fewest connected covering sets, and among them the shortest closed tour.
 std::pair<int, double> brute_force(const geometry::scene_geometry& g) {
     const int n = static_cast<int>(g.candidates.size());
@@ -90,19 +104,13 @@ TEST_CASE("TwoStep picks the fewest connected standpoints and their shortest tou
     const scan::plan p = scan::solve_plan(g, opt);
     REQUIRE(p.status == termination::optimal);
     CHECK(p.optimal);
+    check_valid_plan(g, p); // the reported length is the geodesic length of the returned order
     std::vector<int> chosen = p.standpoints;
     std::sort(chosen.begin(), chosen.end());
-    CHECK(covers(g, chosen));
-    CHECK(connected(g, chosen));
     // TwoStep's tour is the best for its own standpoints; brute force gives the count.
     const auto [k, tour] = brute_force(g);
     CHECK(static_cast<int>(chosen.size()) == k);
     CHECK(p.tour_length >= tour - 1e-9);
-    // The reported length is the geodesic length of the returned order.
-    double len = 0;
-    for (std::size_t s = 0; s < p.standpoints.size(); ++s)
-        len += g.routes(p.standpoints[s], p.standpoints[(s + 1) % p.standpoints.size()]);
-    CHECK(p.tour_length == doctest::Approx(len));
     // The registration network is the induced subgraph on the standpoints.
     for (const auto& link : p.registration) {
         CHECK(std::binary_search(chosen.begin(), chosen.end(), link.a));
@@ -164,11 +172,7 @@ TEST_CASE("OneStep gives the brute-force optimum: fewest standpoints, then the s
         const auto [k, tour] = brute_force(g);
         CHECK(static_cast<int>(p.standpoints.size()) == k);
         CHECK(p.tour_length == doctest::Approx(tour));
-        std::vector<int> chosen = p.standpoints;
-        std::sort(chosen.begin(), chosen.end());
-        CHECK(std::adjacent_find(chosen.begin(), chosen.end()) == chosen.end()); // each visited once
-        CHECK(covers(g, chosen));
-        CHECK(connected(g, chosen));
+        check_valid_plan(g, p);
         // Never worse than TwoStep.
         const scan::plan two = scan::solve_plan(g, scan::plan_options{});
         CHECK(p.standpoints.size() <= two.standpoints.size());
@@ -188,10 +192,7 @@ TEST_CASE("the paper formulation (flow connectivity, lazy subtours) gives the sa
             const scan::plan p = scan::solve_plan(g, paper);
             REQUIRE(p.status == termination::optimal);
             CHECK(static_cast<int>(p.standpoints.size()) == k);
-            std::vector<int> chosen = p.standpoints;
-            std::sort(chosen.begin(), chosen.end());
-            CHECK(covers(g, chosen));
-            CHECK(connected(g, chosen));
+            check_valid_plan(g, p);
             if (std::string(method) == "onestep") CHECK(p.tour_length == doctest::Approx(tour));
         }
     }
@@ -209,17 +210,9 @@ TEST_CASE("LocalSearch: a valid plan, never longer than TwoStep's; LS+OneStep re
         const scan::plan l = scan::solve_plan(g, ls);
         CHECK(l.status == termination::feasible);
         CHECK_FALSE(l.optimal);
-        std::vector<int> chosen = l.standpoints;
-        std::sort(chosen.begin(), chosen.end());
-        CHECK(std::adjacent_find(chosen.begin(), chosen.end()) == chosen.end());
-        CHECK(covers(g, chosen));
-        CHECK(connected(g, chosen));
+        check_valid_plan(g, l, closed);
         CHECK(l.standpoints.size() <= t.standpoints.size());
         CHECK(l.tour_length <= t.tour_length + 1e-9);
-        double len = 0;
-        for (std::size_t s = 0; s + 1 < l.standpoints.size(); ++s) len += g.routes(l.standpoints[s], l.standpoints[s + 1]);
-        if (closed && l.standpoints.size() > 1) len += g.routes(l.standpoints.back(), l.standpoints.front());
-        CHECK(l.tour_length == doctest::Approx(len));
         scan::plan_options both = two;
         both.method = "ls+onestep";
         const scan::plan o = scan::solve_plan(g, both);
@@ -241,10 +234,7 @@ TEST_CASE("dominance presolve keeps the optimum: a candidate that sees less than
     const scan::plan p = scan::solve_plan(g, scan::plan_options{});
     REQUIRE(p.status == termination::optimal);
     CHECK(static_cast<int>(p.standpoints.size()) == k);
-    std::vector<int> chosen = p.standpoints;
-    std::sort(chosen.begin(), chosen.end());
-    CHECK(covers(g, chosen));
-    CHECK(connected(g, chosen));
+    check_valid_plan(g, p);
     scan::plan_options paper;
     paper.formulation = "paper";
     CHECK(scan::solve_plan(g, paper).standpoints.size() == p.standpoints.size());
@@ -270,10 +260,7 @@ TEST_CASE("TwoStep's count equals brute force on random covering instances (domi
             const scan::plan p = scan::solve_plan(g, opt);
             REQUIRE(p.status == termination::optimal);
             CHECK(static_cast<int>(p.standpoints.size()) == k);
-            std::vector<int> chosen = p.standpoints;
-            std::sort(chosen.begin(), chosen.end());
-            CHECK(covers(g, chosen));
-            CHECK(connected(g, chosen));
+            check_valid_plan(g, p);
         }
     }
 }

@@ -140,7 +140,7 @@ struct lp_problem {
     }
 
     /// Appends a row; returns its index. Rebuilds the column storage: O(nnz).
-    /// Build large problems column by column or with csc_matrix::from_triplets.
+    /// Build large problems with problem_builder (or column by column).
     int add_row(double lower, double upper, std::span<const int> cols = {}, std::span<const double> values = {},
                 std::string row_name = {}) {
         if (cols.size() != values.size()) throw invalid_argument("lp.add_row", "cols and values differ in length");
@@ -198,6 +198,41 @@ struct lp_problem {
         label += std::to_string(i);
         return label;
     }
+};
+
+/// Builds an lp_problem row by row and column by column, with the nonzeros
+/// given in any order, and makes the column-major matrix once in finish().
+/// The way to build large models (lp_problem::add_row rebuilds the matrix).
+class problem_builder {
+public:
+    explicit problem_builder(lp_problem& p) : p_(&p), entries_(p.matrix.to_triplets()) {
+        p.row_names.resize(p.row_lower.size());
+        p.col_names.resize(p.cost.size());
+    }
+
+    int add_row(double lower, double upper, std::string name = {}) {
+        p_->row_lower.push_back(lower);
+        p_->row_upper.push_back(upper);
+        p_->row_names.push_back(std::move(name));
+        return p_->num_rows() - 1;
+    }
+    int add_col(double cost, double lower, double upper, std::string name = {}, var_kind kind = var_kind::continuous) {
+        p_->cost.push_back(cost);
+        p_->col_lower.push_back(lower);
+        p_->col_upper.push_back(upper);
+        p_->col_kind.push_back(kind);
+        p_->col_names.push_back(std::move(name));
+        return p_->num_cols() - 1;
+    }
+    /// A nonzero A(row, col) = value (entries of one position add up).
+    void add(int row, int col, double value) { entries_.push_back({row, col, value}); }
+    lp_problem& problem() { return *p_; }
+    /// Makes the matrix from every entry so far (may be called again after more).
+    void finish() { p_->matrix = csc_matrix::from_triplets(p_->num_rows(), p_->num_cols(), entries_); }
+
+private:
+    lp_problem* p_;
+    std::vector<triplet> entries_;
 };
 
 } // namespace scanplan::lp

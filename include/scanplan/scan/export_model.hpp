@@ -152,10 +152,10 @@ inline exported_model export_one_step_model(const geometry::scene_geometry& g, c
 
     lp::lp_problem& p = em.problem;
     p.name = "scanplan_onestep";
-    std::vector<lp::triplet> t;
-    const detail::network_columns c = detail::add_network(p, t, np, W);
+    lp::problem_builder build(p);
+    const detail::network_columns c = detail::add_network(build, np, W);
     em.x = c.x;
-    std::vector<std::string> row_names(p.row_lower.size());
+    std::vector<std::string>& row_names = p.row_names;
     {
         std::size_t i = 0;
         for (std::size_t r = 0; r < np.rows.size(); ++r) row_names[i++] = detail::label("cover", std::to_string(r));
@@ -173,27 +173,13 @@ inline exported_model export_one_step_model(const geometry::scene_geometry& g, c
             }
         }
     }
-    auto add_row = [&](double lo, double up, std::string name) {
-        p.row_lower.push_back(lo);
-        p.row_upper.push_back(up);
-        row_names.push_back(std::move(name));
-        return static_cast<int>(p.row_lower.size()) - 1;
-    };
-    auto add_col = [&](double cost, double lo, double up, std::string name, lp::var_kind kind) {
-        p.cost.push_back(cost);
-        p.col_lower.push_back(lo);
-        p.col_upper.push_back(up);
-        p.col_kind.push_back(kind);
-        p.col_names.push_back(std::move(name));
-        return static_cast<int>(p.cost.size()) - 1;
-    };
     auto node_name = [&](int v) { return v == n ? std::string("depot") : std::to_string(v); };
 
     // Tour nodes 0..n-1 are the candidates, n the depot (open tours).
     const bool depot = !opt.closed_tour;
     const int N = n + (depot ? 1 : 0);
     std::vector<int> xcol = c.x;
-    if (depot) xcol.push_back(add_col(0.0, 1.0, 1.0, "depot", lp::var_kind::integer));
+    if (depot) xcol.push_back(build.add_col(0.0, 1.0, 1.0, "depot", lp::var_kind::integer));
     for (int a = 0; a < n; ++a)
         for (int b = a + 1; b < n; ++b) {
             const double cost = g.routes(a, b);
@@ -202,18 +188,18 @@ inline exported_model export_one_step_model(const geometry::scene_geometry& g, c
     if (depot)
         for (int a = 0; a < n; ++a) em.edges.push_back({a, n, 0.0, 0.0, lone[a] ? 2.0 : 1.0});
     for (const auto& e : em.edges)
-        em.y.push_back(add_col(e.cost, e.lower, e.upper, detail::label("y", node_name(e.a), node_name(e.b)), lp::var_kind::integer));
+        em.y.push_back(build.add_col(e.cost, e.lower, e.upper, detail::label("y", node_name(e.a), node_name(e.b)), lp::var_kind::integer));
 
     // Degree rows y(delta(v)) + 2 s_v - 2 x_v = 0.
     std::vector<int> degree(N);
     for (int v = 0; v < N; ++v) {
-        degree[v] = add_row(0.0, 0.0, detail::label("deg", node_name(v)));
-        t.push_back({degree[v], xcol[v], -2.0});
-        if (!depot && lone[v]) t.push_back({degree[v], add_col(0.0, 0.0, 1.0, detail::label("s", std::to_string(v)), lp::var_kind::integer), 2.0});
+        degree[v] = build.add_row(0.0, 0.0, detail::label("deg", node_name(v)));
+        build.add(degree[v], xcol[v], -2.0);
+        if (!depot && lone[v]) build.add(degree[v], build.add_col(0.0, 0.0, 1.0, detail::label("s", std::to_string(v)), lp::var_kind::integer), 2.0);
     }
     for (std::size_t e = 0; e < em.edges.size(); ++e) {
-        t.push_back({degree[em.edges[e].a], em.y[e], 1.0});
-        t.push_back({degree[em.edges[e].b], em.y[e], 1.0});
+        build.add(degree[em.edges[e].a], em.y[e], 1.0);
+        build.add(degree[em.edges[e].b], em.y[e], 1.0);
     }
 
     // Tour flow: balance rows inflow - outflow - x_v + N r_v >= 0 (root constant moves to the bound).
@@ -223,33 +209,32 @@ inline exported_model export_one_step_model(const geometry::scene_geometry& g, c
     std::vector<int> balance(N);
     for (int v = 0; v < N; ++v) {
         const bool is_root = v == root;
-        balance[v] = add_row(is_root ? -static_cast<double>(N) : 0.0, lp::inf, detail::label("tbal", node_name(v)));
-        t.push_back({balance[v], xcol[v], -1.0});
+        balance[v] = build.add_row(is_root ? -static_cast<double>(N) : 0.0, lp::inf, detail::label("tbal", node_name(v)));
+        build.add(balance[v], xcol[v], -1.0);
     }
     if (root < 0) {
-        const int one_root = add_row(1.0, 1.0, "one_root");
+        const int one_root = build.add_row(1.0, 1.0, "one_root");
         for (int v = 0; v < n; ++v) {
-            const int r = add_col(0.0, 0.0, 1.0, detail::label("r", std::to_string(v)), lp::var_kind::integer);
-            t.push_back({one_root, r, 1.0});
-            t.push_back({balance[v], r, static_cast<double>(N)});
-            const int i = add_row(-lp::inf, 0.0, detail::label("rootx", std::to_string(v))); // r_v <= x_v
-            t.push_back({i, r, 1.0});
-            t.push_back({i, xcol[v], -1.0});
+            const int r = build.add_col(0.0, 0.0, 1.0, detail::label("r", std::to_string(v)), lp::var_kind::integer);
+            build.add(one_root, r, 1.0);
+            build.add(balance[v], r, static_cast<double>(N));
+            const int i = build.add_row(-lp::inf, 0.0, detail::label("rootx", std::to_string(v))); // r_v <= x_v
+            build.add(i, r, 1.0);
+            build.add(i, xcol[v], -1.0);
         }
     }
     for (std::size_t e = 0; e < em.edges.size(); ++e) {
         const int a = em.edges[e].a, b = em.edges[e].b;
-        const int cap = add_row(-lp::inf, 0.0, detail::label("tcap", node_name(a), node_name(b))); // g_ab + g_ba - (N-1) y <= 0
-        t.push_back({cap, em.y[e], -static_cast<double>(N - 1)});
+        const int cap = build.add_row(-lp::inf, 0.0, detail::label("tcap", node_name(a), node_name(b))); // g_ab + g_ba - (N-1) y <= 0
+        build.add(cap, em.y[e], -static_cast<double>(N - 1));
         for (auto [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
-            const int f = add_col(0.0, 0.0, lp::inf, detail::label("g", node_name(from), node_name(to)), lp::var_kind::continuous);
-            t.push_back({cap, f, 1.0});
-            t.push_back({balance[to], f, 1.0});
-            t.push_back({balance[from], f, -1.0});
+            const int f = build.add_col(0.0, 0.0, lp::inf, detail::label("g", node_name(from), node_name(to)), lp::var_kind::continuous);
+            build.add(cap, f, 1.0);
+            build.add(balance[to], f, 1.0);
+            build.add(balance[from], f, -1.0);
         }
     }
-    p.row_names = std::move(row_names);
-    p.matrix = lp::csc_matrix::from_triplets(static_cast<int>(p.row_lower.size()), static_cast<int>(p.cost.size()), t);
+    build.finish();
     p.validate();
     return em;
 }

@@ -24,15 +24,16 @@ namespace detail {
 /// standpoints, then the shortest path a -> ... -> b through them. With an
 /// open route, a or b may be the depot (distance 0). Returns the new
 /// window, or nothing when it is not better (fewer standpoints, or as many
-/// and a shorter route).
+/// and a shorter route). `coverage` is reduced_coverage(g).
 struct window_result {
     bool improved = false;
     std::vector<int> window;   ///< new standpoints in route order
     long long nodes = 0;
 };
 
-inline window_result improve_window(const geometry::scene_geometry& g, const plan_options& opt,
-                                    const std::vector<int>& route, int lo, int hi, const limits& lim) {
+inline window_result improve_window(const geometry::scene_geometry& g, const std::vector<std::vector<int>>& coverage,
+                                    const plan_options& opt, const std::vector<int>& route, int lo, int hi,
+                                    const limits& lim) {
     window_result out;
     const int n = static_cast<int>(g.candidates.size());
     const int len = static_cast<int>(route.size());
@@ -82,7 +83,7 @@ inline window_result improve_window(const geometry::scene_geometry& g, const pla
     for (int f : g.fixed)
         if (local[f] >= 0) np.fixed[local[f]] = 1;
     std::vector<std::vector<int>> rows;
-    for (const auto& r : reduced_coverage(g)) {
+    for (const auto& r : coverage) {
         if (std::any_of(r.begin(), r.end(), [&](int v) { return local[v] >= 0 && local[v] < num_fixed; })) continue;
         std::vector<int> lr;
         for (int v : r)
@@ -188,6 +189,7 @@ inline plan solve_local_search(const geometry::scene_geometry& g, const plan_opt
     }
     const double initial = out.tour_length;
     std::vector<int> route = out.standpoints;
+    const std::vector<std::vector<int>> coverage = detail::reduced_coverage(g); // once for every window
     std::mt19937 rng(opt.seed ? opt.seed : 20240611u);
     const int half = opt.ls_neighbours / 2;
     bool stopped = false;
@@ -208,7 +210,7 @@ inline plan solve_local_search(const geometry::scene_geometry& g, const plan_opt
             if (!opt.closed_tour) lo = std::max(lo, 0), hi = std::min(hi, len - 1);
             limits lim = opt.lim;
             lim.time_limit_s = std::max(0.0, opt.lim.time_limit_s - clock.elapsed_s());
-            const detail::window_result w = detail::improve_window(g, opt, route, lo, hi, lim);
+            const detail::window_result w = detail::improve_window(g, coverage, opt, route, lo, hi, lim);
             out.nodes += w.nodes;
             if (!w.improved) continue;
             ++improvements;

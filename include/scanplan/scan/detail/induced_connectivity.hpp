@@ -48,22 +48,14 @@ public:
             std::fill(in.begin(), in.end(), 0);
             for (int v : S) in[v] = 1;
             std::vector<char> seen(n_, 0);
-            mip::cut cut;
+            std::vector<int> C; // the neighbours of S outside it separate S from j
             for (int v : S)
                 for (int w : adj_[v])
                     if (!in[w] && !seen[w]) {
                         seen[w] = 1;
-                        cut.index.push_back(w);
-                        cut.value.push_back(1.0);
+                        C.push_back(w);
                     }
-            // i: the first node of S; x(C) - x_i - x_j >= -1
-            cut.index.push_back(S.front());
-            cut.value.push_back(-1.0);
-            cut.index.push_back(j);
-            cut.value.push_back(-1.0);
-            cut.lower = -1.0;
-            cut.upper = lp::inf;
-            sink.add(std::move(cut));
+            sink.add(vertex_cut_row(C, S.front(), j)); // i: the first node of S
         }
     }
 
@@ -87,18 +79,7 @@ public:
             const graph::vertex_cut c = graph::min_vertex_cut(n_, edges_, w, r, j, tol_);
             if (!(c.value < need - tol_.cut_violation) || !separates(c.nodes, r, j)) continue;
             for (int v : reachable_without(c.nodes, j)) beyond[v] = 1;
-            mip::cut cut;
-            for (int v : c.nodes) {
-                cut.index.push_back(v);
-                cut.value.push_back(1.0);
-            }
-            cut.index.push_back(r);
-            cut.value.push_back(-1.0);
-            cut.index.push_back(j);
-            cut.value.push_back(-1.0);
-            cut.lower = -1.0;
-            cut.upper = lp::inf;
-            sink.add(std::move(cut));
+            sink.add(vertex_cut_row(c.nodes, r, j));
         }
     }
 
@@ -108,6 +89,22 @@ public:
     void set_max_separation_depth(int d) { max_depth_ = d; }
 
 private:
+    /// x(C) - x_i - x_j >= -1: with i and j chosen, a node of C (separating them) is too.
+    static mip::cut vertex_cut_row(const std::vector<int>& C, int i, int j) {
+        mip::cut cut;
+        for (int v : C) {
+            cut.index.push_back(v);
+            cut.value.push_back(1.0);
+        }
+        cut.index.push_back(i);
+        cut.value.push_back(-1.0);
+        cut.index.push_back(j);
+        cut.value.push_back(-1.0);
+        cut.lower = -1.0;
+        cut.upper = lp::inf;
+        return cut;
+    }
+
     /// The nodes reachable from `from` without entering `removed`.
     std::vector<int> reachable_without(const std::vector<int>& removed, int from) const {
         std::vector<char> blocked(n_, 0), seen(n_, 0);

@@ -67,74 +67,60 @@ struct network_columns {
 /// coverage rows, for redundancy 2 the edge columns z with z <= x_a, z <=
 /// x_b, z >= x_a + x_b - 1, and in the paper formulation the flow columns
 /// and rows of its eqs. (5)-(8).
-inline network_columns add_network(lp::lp_problem& p, std::vector<lp::triplet>& t, const network_problem& np,
-                                   double x_cost) {
+inline network_columns add_network(lp::problem_builder& build, const network_problem& np, double x_cost) {
     network_columns c;
-    auto add_row = [&](double lo, double up) {
-        p.row_lower.push_back(lo);
-        p.row_upper.push_back(up);
-        return static_cast<int>(p.row_lower.size()) - 1;
-    };
-    auto add_col = [&](double cost, double lo, double up, std::string name, lp::var_kind kind) {
-        p.cost.push_back(cost);
-        p.col_lower.push_back(lo);
-        p.col_upper.push_back(up);
-        p.col_kind.push_back(kind);
-        p.col_names.push_back(std::move(name));
-        return static_cast<int>(p.cost.size()) - 1;
-    };
     for (int v = 0; v < np.nodes; ++v) {
         const bool fixed = !np.fixed.empty() && np.fixed[v], banned = !np.banned.empty() && np.banned[v];
-        c.x.push_back(add_col(fixed ? 0.0 : x_cost, fixed ? 1.0 : 0.0, banned && !fixed ? 0.0 : 1.0,
+        c.x.push_back(build.add_col(fixed ? 0.0 : x_cost, fixed ? 1.0 : 0.0, banned && !fixed ? 0.0 : 1.0,
                               std::string("x").append(std::to_string(v)), lp::var_kind::integer));
     }
     for (const auto& r : np.rows) {
-        const int i = add_row(1.0, lp::inf);
-        for (int v : r) t.push_back({i, c.x[v], 1.0});
+        const int i = build.add_row(1.0, lp::inf);
+        for (int v : r) build.add(i, c.x[v], 1.0);
     }
     const int m = np.nodes;
     if (np.redundancy >= 2)
         for (std::size_t e = 0; e < np.registration.size(); ++e) {
             const auto [a, b] = np.registration[e];
-            const int z = add_col(0.0, 0.0, 1.0, std::string("z").append(std::to_string(e)), lp::var_kind::integer);
+            const int z = build.add_col(0.0, 0.0, 1.0, std::string("z").append(std::to_string(e)), lp::var_kind::integer);
             c.z.push_back(z);
             for (int end : {a, b}) {
-                const int i = add_row(-lp::inf, 0.0);
-                t.push_back({i, z, 1.0});
-                t.push_back({i, c.x[end], -1.0});
+                const int i = build.add_row(-lp::inf, 0.0);
+                build.add(i, z, 1.0);
+                build.add(i, c.x[end], -1.0);
             }
-            const int i = add_row(-lp::inf, 1.0);
-            t.push_back({i, c.x[a], 1.0});
-            t.push_back({i, c.x[b], 1.0});
-            t.push_back({i, z, -1.0});
+            const int i = build.add_row(-lp::inf, 1.0);
+            build.add(i, c.x[a], 1.0);
+            build.add(i, c.x[b], 1.0);
+            build.add(i, z, -1.0);
         }
     if (np.paper && m > 1) { // Shirabe's flow: (5) one sink, (6) w <= x, (7) outflow <= (|V|-1) x, (8) balance
         std::vector<int> w(m);
         for (int v = 0; v < m; ++v)
-            w[v] = add_col(0.0, 0.0, 1.0, std::string("w").append(std::to_string(v)), lp::var_kind::integer);
+            w[v] = build.add_col(0.0, 0.0, 1.0, std::string("w").append(std::to_string(v)), lp::var_kind::integer);
         c.w_begin = w[0];
-        const int one_sink = add_row(1.0, 1.0);
+        const int one_sink = build.add_row(1.0, 1.0);
         for (int v = 0; v < m; ++v) {
-            t.push_back({one_sink, w[v], 1.0});
-            const int i = add_row(-lp::inf, 0.0);
-            t.push_back({i, w[v], 1.0});
-            t.push_back({i, c.x[v], -1.0});
+            build.add(one_sink, w[v], 1.0);
+            const int i = build.add_row(-lp::inf, 0.0);
+            build.add(i, w[v], 1.0);
+            build.add(i, c.x[v], -1.0);
         }
         std::vector<int> out_row(m), balance_row(m);
         for (int v = 0; v < m; ++v) {
-            out_row[v] = add_row(-lp::inf, 0.0);
-            t.push_back({out_row[v], c.x[v], -static_cast<double>(m - 1)});
-            balance_row[v] = add_row(0.0, lp::inf); // out - in - x + |V| w >= 0
-            t.push_back({balance_row[v], c.x[v], -1.0});
-            t.push_back({balance_row[v], w[v], static_cast<double>(m)});
+            out_row[v] = build.add_row(-lp::inf, 0.0);
+            build.add(out_row[v], c.x[v], -static_cast<double>(m - 1));
+            balance_row[v] = build.add_row(0.0, lp::inf); // out - in - x + |V| w >= 0
+            build.add(balance_row[v], c.x[v], -1.0);
+            build.add(balance_row[v], w[v], static_cast<double>(m));
         }
-        c.f_begin = static_cast<int>(p.cost.size());
+        c.f_begin = build.problem().num_cols();
         for (const auto& [a, b] : np.registration)
             for (auto [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
-                const int f = add_col(0.0, 0.0, lp::inf, {}, lp::var_kind::continuous);
-                t.push_back({out_row[from], f, 1.0});
-                t.push_back({balance_row[from], f, 1.0});
-                t.push_back({balance_row[to], f, -1.0});
+                const int f = build.add_col(0.0, 0.0, lp::inf, {}, lp::var_kind::continuous);
+                build.add(out_row[from], f, 1.0);
+                build.add(balance_row[from], f, 1.0);
+                build.add(balance_row[to], f, -1.0);
             }
     }
     return c;
@@ -198,6 +184,22 @@ inline std::vector<int> chosen_nodes(std::span<const double> x, const network_co
     for (std::size_t v = 0; v < c.x.size(); ++v)
         if (x[c.x[v]] > 0.5) out.push_back(static_cast<int>(v));
     return out;
+}
+
+/// Solves a level's branch-and-cut and collects what every level reports:
+/// status, nodes, bound, gap and, with a solution, its value and chosen nodes.
+inline level_result solve_level(mip::branch_and_cut<>& bc, const network_columns& c) {
+    level_result r;
+    r.status = bc.solve();
+    r.nodes = bc.statistics().nodes;
+    r.bound = std::isfinite(bc.bound()) ? bc.bound() : 0.0;
+    r.gap = bc.gap();
+    if (bc.has_solution()) {
+        r.has_solution = true;
+        r.objective = bc.objective();
+        r.chosen = chosen_nodes(bc.solution(), c);
+    }
+    return r;
 }
 
 /// Start values of the covering part for the chosen nodes.
@@ -306,10 +308,9 @@ inline level_result solve_cover_level(const network_problem& np, const std::vect
                                       const level_options& o,
                                       mip::heuristic heuristic = {}) {
     lp::lp_problem p;
-    std::vector<lp::triplet> t;
-    const network_columns c = add_network(p, t, np, 1.0);
-    p.row_names.assign(p.row_lower.size(), {});
-    p.matrix = lp::csc_matrix::from_triplets(static_cast<int>(p.row_lower.size()), static_cast<int>(p.cost.size()), t);
+    lp::problem_builder build(p);
+    const network_columns c = add_network(build, np, 1.0);
+    build.finish();
     mip::branch_and_cut<> bc(p, mip_options_for(o));
     network_separators seps(np, c);
     seps.attach(bc);
@@ -319,17 +320,7 @@ inline level_result solve_cover_level(const network_problem& np, const std::vect
         start_network(s, np, c, start);
         bc.add_start(s);
     }
-    level_result r;
-    r.status = bc.solve();
-    r.nodes = bc.statistics().nodes;
-    r.bound = std::isfinite(bc.bound()) ? bc.bound() : 0.0;
-    r.gap = bc.gap();
-    if (bc.has_solution()) {
-        r.has_solution = true;
-        r.chosen = chosen_nodes(bc.solution(), c);
-        r.objective = bc.objective();
-    }
-    return r;
+    return solve_level(bc, c);
 }
 
 /// The tour level as an lp_problem, with where everything lives.
@@ -348,19 +339,13 @@ struct tour_model {
 /// (solve_tour_level separates it; exporters add a compact equivalent).
 inline tour_model build_tour_level(const network_problem& np, const tour_problem& tp) {
     tour_model tm;
-    lp::lp_problem& p = tm.problem;
-    std::vector<lp::triplet> t;
-    const network_columns c = add_network(p, t, np, 0.0);
-    auto add_row = [&](double lo, double up) {
-        p.row_lower.push_back(lo);
-        p.row_upper.push_back(up);
-        return static_cast<int>(p.row_lower.size()) - 1;
-    };
+    lp::problem_builder build(tm.problem);
+    const network_columns c = add_network(build, np, 0.0);
     const int m = np.nodes;
     if (tp.max_chosen >= 0) {
-        const int i = add_row(-lp::inf, static_cast<double>(tp.max_chosen));
+        const int i = build.add_row(-lp::inf, static_cast<double>(tp.max_chosen));
         for (int v = 0; v < m; ++v)
-            if (np.fixed.empty() || !np.fixed[v]) t.push_back({i, c.x[v], 1.0});
+            if (np.fixed.empty() || !np.fixed[v]) build.add(i, c.x[v], 1.0);
     }
     // Tour nodes: the nodes with a degree row, then the depot.
     std::vector<int>& tour_id = tm.tour_id;
@@ -370,12 +355,7 @@ inline tour_model build_tour_level(const network_problem& np, const tour_problem
         if (tp.in_tour[v]) tour_id[v] = static_cast<int>(tour_col.size()), tour_col.push_back(c.x[v]);
     if (tp.depot) {
         tour_id[m] = static_cast<int>(tour_col.size());
-        p.cost.push_back(0.0);
-        p.col_lower.push_back(1.0);
-        p.col_upper.push_back(1.0);
-        p.col_kind.push_back(lp::var_kind::integer);
-        p.col_names.push_back("depot");
-        tour_col.push_back(static_cast<int>(p.cost.size()) - 1);
+        tour_col.push_back(build.add_col(0.0, 1.0, 1.0, "depot", lp::var_kind::integer));
     }
     const int k = static_cast<int>(tour_col.size());
     std::vector<int>& y = tm.y;
@@ -383,25 +363,19 @@ inline tour_model build_tour_level(const network_problem& np, const tour_problem
     std::vector<std::pair<int, int>>& local_edges = tm.local_edges;
     for (std::size_t e = 0; e < tp.edges.size(); ++e) {
         const auto& te = tp.edges[e];
-        y[e] = static_cast<int>(p.cost.size());
-        p.cost.push_back(te.cost);
-        p.col_lower.push_back(te.lower);
-        p.col_upper.push_back(te.upper);
-        p.col_kind.push_back(lp::var_kind::integer);
-        p.col_names.push_back({});
+        y[e] = build.add_col(te.cost, te.lower, te.upper, {}, lp::var_kind::integer);
         local_edges.emplace_back(tour_id[te.a], tour_id[te.b]);
     }
     std::vector<int> degree(k);
     for (int v = 0; v < k; ++v) {
-        degree[v] = add_row(0.0, 0.0);
-        t.push_back({degree[v], tour_col[v], -2.0});
+        degree[v] = build.add_row(0.0, 0.0);
+        build.add(degree[v], tour_col[v], -2.0);
     }
     for (std::size_t e = 0; e < tp.edges.size(); ++e) {
-        t.push_back({degree[local_edges[e].first], y[e], 1.0});
-        t.push_back({degree[local_edges[e].second], y[e], 1.0});
+        build.add(degree[local_edges[e].first], y[e], 1.0);
+        build.add(degree[local_edges[e].second], y[e], 1.0);
     }
-    p.row_names.assign(p.row_lower.size(), {});
-    p.matrix = lp::csc_matrix::from_triplets(static_cast<int>(p.row_lower.size()), static_cast<int>(p.cost.size()), t);
+    build.finish();
 
     tm.network = c;
     return tm;
@@ -475,16 +449,9 @@ inline level_result solve_tour_level(const network_problem& np, const tour_probl
         for (std::size_t e = 0; e < ye.size(); ++e) s[y[e]] = ye[e];
         bc.add_start(s);
     }
-    level_result r;
-    r.status = bc.solve();
-    r.nodes = bc.statistics().nodes;
-    r.bound = std::isfinite(bc.bound()) ? bc.bound() : 0.0;
-    r.gap = bc.gap();
-    if (bc.has_solution()) {
+    level_result r = solve_level(bc, c);
+    if (r.has_solution) {
         const auto& x = bc.solution();
-        r.has_solution = true;
-        r.objective = bc.objective();
-        r.chosen = chosen_nodes(x, c);
         std::vector<double> ye(tp.edges.size());
         for (std::size_t e = 0; e < tp.edges.size(); ++e) ye[e] = x[y[e]];
         int first = -1;

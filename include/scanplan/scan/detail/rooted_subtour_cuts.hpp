@@ -47,7 +47,7 @@ public:
             const double v = x[edge_cols_[e]];
             if (v > 1e-9) support.push_back({edges_[e].first, edges_[e].second, v});
         }
-        separate_row_pairs(x, support, p.depth, sink);
+        separate_row_pairs(support, p.depth, sink);
         int flows = 0;
         const int max_flows = p.depth == 0 ? 48 : 8;
         for (const auto& R : roots_) {
@@ -77,61 +77,45 @@ public:
                     for (int v = 0; v < k_; ++v) root_side[v] = side_mapped[map[v]];
                 }
                 // S = the non-root side (holds i), Q = the root side. By the degree rows
-                // y(delta(S)) = 2 x(S) - 2 y(E(S)) = 2 x(Q) - 2 y(E(Q)), so the cut is
-                // y(E(S)) <= x(S - i)  or  y(E(Q)) <= x(Q) - x_i: the one on the smaller side.
-                int s_size = 0;
-                for (int v = 0; v < k_; ++v) s_size += root_side[v] ? 0 : 1;
-                const bool use_s = s_size <= k_ - s_size;
-                std::vector<char> in_t(k_, 0);
-                for (int v = 0; v < k_; ++v) in_t[v] = use_s ? !root_side[v] : root_side[v];
-                for (int v = 0; v < k_; ++v)
-                    if (!root_side[v]) done[v] = 1; // one cut per shore
-                mip::cut cut;
-                for (std::size_t e = 0; e < edges_.size(); ++e)
-                    if (in_t[edges_[e].first] && in_t[edges_[e].second]) {
-                        cut.index.push_back(edge_cols_[e]);
-                        cut.value.push_back(1.0);
-                    }
-                for (int v = 0; v < k_; ++v)
-                    if (in_t[v] && v != i) {
-                        cut.index.push_back(node_cols_[v]);
-                        cut.value.push_back(-1.0);
-                    }
-                if (!use_s) {
-                    cut.index.push_back(node_cols_[i]);
-                    cut.value.push_back(1.0);
+                // y(delta(S)) = 2 x(S) - 2 y(E(S)) = 2 x(Q) - 2 y(E(Q)), so the cut
+                // y(delta(S)) >= 2 x_i is y(E(T)) <= x(T) - x_i on either shore T.
+                std::vector<char> in_s(k_, 0);
+                for (int v = 0; v < k_; ++v) {
+                    in_s[v] = !root_side[v];
+                    if (in_s[v]) done[v] = 1; // one cut per shore
                 }
-                cut.lower = -lp::inf;
-                cut.upper = 0.0;
-                sink.add(std::move(cut));
+                sink.add(smaller_shore_cut(in_s, i, 0.0));
             }
         }
     }
 
 private:
-    /// Adds y(E(T)) <= x(T) - 1 for the smaller shore T of a cut S | rest that
-    /// every tour must cross twice (equal to y(delta(S)) >= 2 by the degree rows).
-    void add_cross_twice(std::span<const double>, const std::vector<char>& in_s, mip::cut_sink& sink) {
+    /// y(E(T)) - x(T) + x_plus <= upper on the smaller shore T of S | rest
+    /// (by the degree rows the same cut on either shore; `plus` -1: none).
+    mip::cut smaller_shore_cut(const std::vector<char>& in_s, int plus, double upper) const {
         int s_size = 0;
         for (int v = 0; v < k_; ++v) s_size += in_s[v] ? 1 : 0;
         const bool use_s = s_size <= k_ - s_size;
+        auto in_t = [&](int v) { return (in_s[v] != 0) == use_s; };
         mip::cut cut;
         for (std::size_t e = 0; e < edges_.size(); ++e)
-            if ((in_s[edges_[e].first] != 0) == use_s && (in_s[edges_[e].second] != 0) == use_s) {
+            if (in_t(edges_[e].first) && in_t(edges_[e].second)) {
                 cut.index.push_back(edge_cols_[e]);
                 cut.value.push_back(1.0);
             }
-        for (int v = 0; v < k_; ++v)
-            if ((in_s[v] != 0) == use_s) {
+        for (int v = 0; v < k_; ++v) {
+            const double c = (in_t(v) ? -1.0 : 0.0) + (v == plus ? 1.0 : 0.0);
+            if (c != 0.0) {
                 cut.index.push_back(node_cols_[v]);
-                cut.value.push_back(-1.0);
+                cut.value.push_back(c);
             }
+        }
         cut.lower = -lp::inf;
-        cut.upper = -1.0;
-        sink.add(std::move(cut));
+        cut.upper = upper;
+        return cut;
     }
 
-    void separate_row_pairs(std::span<const double> x, const std::vector<graph::weighted_edge>& support, int depth,
+    void separate_row_pairs(const std::vector<graph::weighted_edge>& support, int depth,
                             mip::cut_sink& sink) {
         if (rows_.size() < 2) return;
         const int max_flows = depth == 0 ? 200 : 20;
@@ -160,7 +144,7 @@ private:
                 std::vector<char> side_mapped(next, 0), in_s(k_, 0);
                 for (int v : c.side) side_mapped[v] = 1;
                 for (int v = 0; v < k_; ++v) in_s[v] = side_mapped[map[v]];
-                add_cross_twice(x, in_s, sink);
+                sink.add(smaller_shore_cut(in_s, -1, -1.0)); // every tour crosses twice: y(delta(S)) >= 2
                 ++added;
             }
         }
