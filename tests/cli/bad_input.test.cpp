@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <utility>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -47,7 +48,11 @@ std::vector<expected_row> expected_rows() {
 
 TEST_CASE("bad-input corpus: every file is listed in EXPECTED.tsv") {
     std::set<std::string> listed;
-    for (const auto& r : expected_rows()) CHECK_MESSAGE(listed.insert(r.file).second, r.file);
+    std::set<std::pair<std::string, std::string>> rows; // a file may have one row per command
+    for (const auto& r : expected_rows()) {
+        CHECK_MESSAGE(rows.insert({r.file, r.command}).second, r.file);
+        listed.insert(r.file);
+    }
     for (const auto& entry : std::filesystem::directory_iterator(scanplan::test::data_path("bad"))) {
         const std::string name = entry.path().filename().string();
         if (name == "README.md" || name == "EXPECTED.tsv") continue;
