@@ -22,7 +22,7 @@ namespace scanplan::geometry {
 
 struct geometry_options {
     geometry_tolerances tol;
-    unsigned threads = 0;   ///< visibility threads (0: all hardware threads)
+    unsigned threads = 0;   ///< visibility and overlap threads (0: all hardware threads)
     bool routes = true;     ///< compute the geodesic distance matrix
     logger log;             ///< warnings
     const std::atomic<bool>* stop = nullptr; ///< checked between stages
@@ -72,8 +72,8 @@ scene_geometry compute_scene_geometry(const scene_description& scene, const geom
 
     if (stopped()) return g;
     t = clock::now();
-    floor_masks floor = rasterize_floor(g.region, g.candidates, g.visibility, par, opt.tol, par.observe_floor);
-    g.overlaps = compute_overlaps(g.candidates, g.segments, floor, par);
+    g.overlaps = compute_overlaps(g.candidates, g.segments, floor_regions(g.candidates, g.visibility, par), par, opt.tol,
+                                  opt.threads);
     g.seconds.overlaps = since(t);
 
     t = clock::now();
@@ -82,7 +82,7 @@ scene_geometry compute_scene_geometry(const scene_description& scene, const geom
 
     if (par.observe_floor) {
         t = clock::now();
-        g.floor_faces = compute_floor_faces(floor);
+        g.floor_faces = compute_floor_faces(rasterize_floor(g.region, g.candidates, g.visibility, par, opt.tol));
         g.seconds.floor = since(t);
     }
     if (stopped()) return g;

@@ -14,10 +14,10 @@ struct geometry_tolerances {
     /// [m] corner nodes of the routing graph are pushed out to
     /// clearance * (1 + corner_push) so that they lie strictly in the routable region.
     double corner_push = 1e-6;
-    /// [m] largest height of the horizontal bands that integrate floor areas
-    /// (A_pq): exact x-spans on each band's centre line, band cuts at every
-    /// wall vertex and candidate row.
-    double floor_band = 0.1;
+    /// [m] floor overlap A_pq: a point of one V(p)'s boundary closer than this
+    /// to another V(q)'s boundary lies on it (a wall both see bounds the
+    /// intersection once).
+    double floor_boundary = 1e-7;
     /// [m] cell size of the floor raster of the floor faces.
     double floor_cell = 0.25;
     /// relative tolerance of double-precision prefilters before exact predicates.

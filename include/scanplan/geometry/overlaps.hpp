@@ -1,57 +1,58 @@
 // Pairwise overlaps of the candidates' scans: wall overlap L_pq (exact, from
-// the coverage segments) and floor overlap A_pq (exact spans on raster rows).
+// the coverage segments) and floor overlap A_pq (exact, Green's theorem on V(p) ∩ V(q)).
 #pragma once
 
+#include "detail/floor_overlap.hpp"
 #include "detail/floor_raster.hpp"
+#include "detail/run_on_threads.hpp"
 #include "geometry_tolerances.hpp"
 #include "scene_geometry.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <thread>
 #include <vector>
 
 namespace scanplan::geometry {
 
-/// Every candidate's range-limited visibility polygon on the floor raster:
-/// exact x-spans on the row centre lines (for areas) and, when asked for,
-/// cell masks (for the floor faces).
+/// Every candidate's range-limited visibility polygon V(p) on the floor raster
+/// as cell masks (for the floor faces of `observe_floor`).
 struct floor_masks {
     detail::floor_raster raster;
-    std::vector<detail::floor_spans> spans;
     std::vector<detail::floor_mask> masks;
     double cell_area() const { return raster.cell() * raster.cell(); }
 };
 
 inline floor_masks rasterize_floor(const polygon& region, const std::vector<point>& candidates,
                                    const std::vector<ring>& visibility, const scene_parameters& par,
-                                   const geometry_tolerances& tol = {}, bool with_masks = false) {
+                                   const geometry_tolerances& tol = {}) {
     floor_masks out;
     double minx = region.outer.empty() ? 0 : region.outer[0].x, miny = region.outer.empty() ? 0 : region.outer[0].y;
     for (const point& p : region.outer) minx = std::min(minx, p.x), miny = std::min(miny, p.y);
-    double maxy = miny;
-    for (const point& p : region.outer) maxy = std::max(maxy, p.y);
     out.raster = detail::floor_raster(minx, miny, tol.floor_cell);
-    std::vector<double> breaks;
-    auto add = [&](const ring& r) {
-        for (const point& p : r) breaks.push_back(p.y);
-    };
-    add(region.outer);
-    for (const ring& h : region.holes) add(h);
-    for (const point& c : candidates) breaks.push_back(c.y);
-    out.raster.set_bands(std::move(breaks), maxy, tol.floor_band);
-    out.spans.reserve(candidates.size());
+    out.masks.reserve(candidates.size());
     for (std::size_t k = 0; k < candidates.size(); ++k)
-        out.spans.push_back(out.raster.spans(visibility[k], candidates[k], par.min_range, par.max_range));
-    if (with_masks)
-        for (std::size_t k = 0; k < candidates.size(); ++k)
-            out.masks.push_back(out.raster.rasterize(visibility[k], candidates[k], par.min_range, par.max_range));
+        out.masks.push_back(out.raster.rasterize(visibility[k], candidates[k], par.min_range, par.max_range));
     return out;
 }
 
-/// L_pq and A_pq for every pair p < q with |pq| <= 2 max_range.
+/// Every candidate's V(p) as the oriented boundary pieces of the exact floor overlap.
+inline std::vector<detail::floor_region> floor_regions(const std::vector<point>& candidates, const std::vector<ring>& visibility,
+                                                       const scene_parameters& par) {
+    std::vector<detail::floor_region> out;
+    out.reserve(candidates.size());
+    for (std::size_t k = 0; k < candidates.size(); ++k)
+        out.push_back(detail::make_floor_region(candidates[k], visibility[k], par.min_range, par.max_range));
+    return out;
+}
+
+/// L_pq and A_pq (exact, `detail::floor_overlap`) for every pair p < q with
+/// |pq| <= 2 max_range, on up to `threads` threads (0: all hardware threads).
 inline std::vector<pair_overlap> compute_overlaps(const std::vector<point>& candidates,
-                                                  const std::vector<wall_segment>& segments, const floor_masks& floor,
-                                                  const scene_parameters& par) {
+                                                  const std::vector<wall_segment>& segments,
+                                                  const std::vector<detail::floor_region>& floor, const scene_parameters& par,
+                                                  const geometry_tolerances& tol = {}, unsigned threads = 0) {
     const std::size_t n = candidates.size();
     std::vector<double> wall(n * n, 0.0);
     for (const wall_segment& s : segments) {
@@ -66,21 +67,31 @@ inline std::vector<pair_overlap> compute_overlaps(const std::vector<point>& cand
     for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<int>(k);
     std::sort(order.begin(), order.end(), [&](int a, int b) { return candidates[a].x < candidates[b].x; });
     const double reach = 2 * par.max_range;
-    std::vector<pair_overlap> out;
-    for (std::size_t i = 0; i < n; ++i) {
-        const int p = order[i];
-        for (std::size_t j = i + 1; j < n && candidates[order[j]].x - candidates[p].x <= reach; ++j) {
-            const int q = order[j];
-            const double d = distance(candidates[p], candidates[q]);
-            if (d > reach) continue;
-            const int a = std::min(p, q), b = std::max(p, q);
-            pair_overlap o;
-            o.p = a, o.q = b, o.distance = d;
-            o.wall = wall[static_cast<std::size_t>(a) * n + b];
-            o.floor = floor.raster.common_area(floor.spans[a], floor.spans[b]);
-            out.push_back(o);
+    if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
+    threads = static_cast<unsigned>(std::max<std::size_t>(1, std::min<std::size_t>(threads, n / 16 + 1)));
+    std::vector<std::vector<pair_overlap>> part(threads);
+    std::atomic<std::size_t> next{0};
+    auto work = [&](unsigned t) {
+        for (;;) {
+            const std::size_t i = next.fetch_add(1, std::memory_order_relaxed);
+            if (i >= n) break;
+            const int p = order[i];
+            for (std::size_t j = i + 1; j < n && candidates[order[j]].x - candidates[p].x <= reach; ++j) {
+                const int q = order[j];
+                const double d = distance(candidates[p], candidates[q]);
+                if (d > reach) continue;
+                const int a = std::min(p, q), b = std::max(p, q);
+                pair_overlap o;
+                o.p = a, o.q = b, o.distance = d;
+                o.wall = wall[static_cast<std::size_t>(a) * n + b];
+                o.floor = detail::floor_overlap(floor[a], floor[b], tol.floor_boundary);
+                part[t].push_back(o);
+            }
         }
-    }
+    };
+    detail::run_on_threads(threads, work);
+    std::vector<pair_overlap> out;
+    for (auto& v : part) out.insert(out.end(), v.begin(), v.end());
     std::sort(out.begin(), out.end(), [](const pair_overlap& x, const pair_overlap& y) {
         return x.p != y.p ? x.p < y.p : x.q < y.q;
     });

@@ -2,6 +2,7 @@
 // the wall parts it observes under range, incidence and facing side.
 #pragma once
 
+#include "detail/run_on_threads.hpp"
 #include "detail/segment_index.hpp"
 #include "geometry_tolerances.hpp"
 #include "kernel.hpp"
@@ -15,9 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <exception>
 #include <memory>
-#include <mutex>
 #include <numbers>
 #include <thread>
 #include <vector>
@@ -166,6 +165,19 @@ private:
     std::unique_ptr<tev> tev_;
 };
 
+/// The cell size of a visibility_engine's wall index: the mean wall length,
+/// at least 1/512 of the walls' extent.
+inline double visibility_cell(const std::vector<wall>& walls, const geometry_tolerances& tol = {}) {
+    if (walls.empty()) return 1.0;
+    double minx = walls[0].a.x, maxx = minx, miny = walls[0].a.y, maxy = miny, total = 0;
+    for (const wall& w : walls) {
+        minx = std::min(minx, w.a.x), maxx = std::max(maxx, w.a.x);
+        miny = std::min(miny, w.a.y), maxy = std::max(maxy, w.a.y);
+        total += w.length;
+    }
+    return std::max({total / static_cast<double>(walls.size()), (maxx - minx + maxy - miny) / 512, tol.length});
+}
+
 /// Visibility polygons and observed wall parts of every candidate, on up to
 /// `threads` threads (0: all hardware threads).
 inline void compute_visibility(const std::vector<wall>& walls, const std::vector<point>& candidates,
@@ -175,37 +187,14 @@ inline void compute_visibility(const std::vector<wall>& walls, const std::vector
     polys.assign(candidates.size(), {});
     observed.assign(candidates.size(), {});
     if (candidates.empty() || walls.empty()) return;
-    double minx = walls[0].a.x, maxx = minx, miny = walls[0].a.y, maxy = miny, total = 0;
-    for (const wall& w : walls) {
-        minx = std::min(minx, w.a.x), maxx = std::max(maxx, w.a.x);
-        miny = std::min(miny, w.a.y), maxy = std::max(maxy, w.a.y);
-        total += w.length;
-    }
-    const double cell = std::max({total / static_cast<double>(walls.size()), (maxx - minx + maxy - miny) / 512, tol.length});
+    const double cell = visibility_cell(walls, tol);
     if (threads == 0) threads = std::max(1u, std::thread::hardware_concurrency());
     threads = std::min<unsigned>(threads, static_cast<unsigned>(candidates.size()));
     auto work = [&](unsigned t) {
         visibility_engine engine(walls, cell, tol);
         for (std::size_t k = t; k < candidates.size(); k += threads) engine.compute(candidates[k], par, polys[k], observed[k]);
     };
-    if (threads <= 1) {
-        work(0);
-        return;
-    }
-    std::vector<std::thread> pool;
-    std::exception_ptr failure;
-    std::mutex m;
-    for (unsigned t = 0; t < threads; ++t)
-        pool.emplace_back([&, t] {
-            try {
-                work(t);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(m);
-                failure = std::current_exception();
-            }
-        });
-    for (auto& th : pool) th.join();
-    if (failure) std::rethrow_exception(failure);
+    detail::run_on_threads(threads, work);
 }
 
 } // namespace scanplan::geometry

@@ -1,5 +1,5 @@
-// The floor raster: each range-limited visibility polygon V(p) cut by band
-// centre lines into exact x-spans (areas), or as a bit mask of cell centres (faces).
+// The floor raster of the floor faces (`observe_floor`): each range-limited
+// visibility polygon V(p) as a bit mask of the cell centres it contains.
 #pragma once
 
 #include "../point.hpp"
@@ -20,37 +20,11 @@ struct floor_mask {
     long count = 0;            ///< number of cells set
 };
 
-/// V(p) cut by the centre lines of the floor bands: per band the exact x-spans.
-struct floor_spans {
-    long row0 = 0, rows = 0;           ///< first band, number of bands
-    std::vector<std::uint32_t> offset; ///< rows + 1 entries into xs
-    std::vector<double> xs;            ///< span ends, two per span, sorted per row
-    double length = 0;                 ///< sum of the span lengths
-};
-
 class floor_raster {
 public:
     floor_raster() = default;
     floor_raster(double minx, double miny, double cell) : minx_(minx), miny_(miny), cell_(cell) {}
 
-    /// Horizontal bands for the area integration: the cuts are every `band`
-    /// metres and every y in `breaks` (wall vertices, candidate rows), so that
-    /// no horizontal edge runs through a band and the span length is
-    /// continuous inside each band (midpoint rule: error O(h^2) per vertex).
-    void set_bands(std::vector<double> breaks, double maxy, double band) {
-        for (double y = miny_; y < maxy; y += band) breaks.push_back(y);
-        breaks.push_back(miny_), breaks.push_back(maxy);
-        std::sort(breaks.begin(), breaks.end());
-        cuts_.clear();
-        for (double y : breaks)
-            if (y >= miny_ && y <= maxy && (cuts_.empty() || y > cuts_.back())) cuts_.push_back(y);
-        mid_.clear(), height_.clear();
-        for (std::size_t k = 0; k + 1 < cuts_.size(); ++k) {
-            mid_.push_back(0.5 * (cuts_[k] + cuts_[k + 1]));
-            height_.push_back(cuts_[k + 1] - cuts_[k]);
-        }
-    }
-    double band_height(long b) const { return height_[static_cast<std::size_t>(b)]; }
     double cell() const { return cell_; }
     point centre(long col, long row) const { return {minx_ + (col + 0.5) * cell_, miny_ + (row + 0.5) * cell_}; }
 
@@ -89,51 +63,6 @@ public:
         for (const point& v : vis) y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
         y0 = std::max(y0, p.y - dmax), y1 = std::min(y1, p.y + dmax);
         return {static_cast<long>(std::ceil((y0 - miny_) / cell_ - 0.5)), static_cast<long>(std::floor((y1 - miny_) / cell_ - 0.5))};
-    }
-
-    /// V(p) within the annulus as exact x-spans on every band's centre line.
-    floor_spans spans(const ring& vis, point p, double dmin, double dmax) const {
-        floor_spans f;
-        if (vis.size() < 3 || mid_.empty()) return f;
-        double y0 = vis[0].y, y1 = y0;
-        for (const point& v : vis) y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
-        y0 = std::max(y0, p.y - dmax), y1 = std::min(y1, p.y + dmax);
-        if (!(y0 < y1)) return f;
-        // Bands [cuts_[b], cuts_[b + 1]] that meet [y0, y1].
-        const long b0 = std::max<long>(0, static_cast<long>(std::upper_bound(cuts_.begin(), cuts_.end(), y0) - cuts_.begin()) - 1);
-        const long b1 = std::min<long>(static_cast<long>(mid_.size()) - 1,
-                                       static_cast<long>(std::lower_bound(cuts_.begin(), cuts_.end(), y1) - cuts_.begin()) - 1);
-        if (b1 < b0) return f;
-        f.row0 = b0, f.rows = b1 - b0 + 1;
-        f.offset.reserve(static_cast<std::size_t>(f.rows + 1));
-        std::vector<double> xs;
-        for (long b = b0; b <= b1; ++b) {
-            f.offset.push_back(static_cast<std::uint32_t>(f.xs.size()));
-            const std::size_t before = f.xs.size();
-            row_spans(vis, p, dmin, dmax, mid_[static_cast<std::size_t>(b)], xs, f.xs);
-            for (std::size_t k = before; k + 1 < f.xs.size(); k += 2) f.length += (f.xs[k + 1] - f.xs[k]) * height_[static_cast<std::size_t>(b)];
-        }
-        f.offset.push_back(static_cast<std::uint32_t>(f.xs.size()));
-        return f;
-    }
-
-    /// area(V(p) ∩ V(q)): per common band, the common span length times the band height.
-    double common_area(const floor_spans& a, const floor_spans& b) const {
-        const long r0 = std::max(a.row0, b.row0), r1 = std::min(a.row0 + a.rows, b.row0 + b.rows);
-        double total = 0;
-        for (long r = r0; r < r1; ++r) {
-            std::uint32_t i = a.offset[r - a.row0], ie = a.offset[r - a.row0 + 1];
-            std::uint32_t j = b.offset[r - b.row0], je = b.offset[r - b.row0 + 1];
-            double len = 0;
-            while (i < ie && j < je) {
-                const double lo = std::max(a.xs[i], b.xs[j]), hi = std::min(a.xs[i + 1], b.xs[j + 1]);
-                if (lo < hi) len += hi - lo;
-                if (a.xs[i + 1] < b.xs[j + 1]) i += 2;
-                else j += 2;
-            }
-            total += len * height_[static_cast<std::size_t>(r)];
-        }
-        return total;
     }
 
     /// Cells whose centre lies in the star-shaped polygon `vis` around p and
@@ -193,7 +122,6 @@ private:
         }
     }
     double minx_ = 0, miny_ = 0, cell_ = 1;
-    std::vector<double> cuts_, mid_, height_;
 };
 
 } // namespace scanplan::geometry::detail
