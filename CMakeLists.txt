@@ -50,7 +50,8 @@ include(cmake/scanplan_geometry.cmake) # scanplan::geometry: CGAL, the scene rea
 scanplan_add_layer(scan DEPENDS scanplan_graph)
 # gallery/: the art-gallery model (exact visibility from geometry, solved by mip).
 scanplan_add_layer(gallery DEPENDS scanplan_geometry scanplan_mip)
-scanplan_add_layer(scanplan DEPENDS scanplan_io scanplan_graph scanplan_geometry scanplan_scan scanplan_gallery)
+include(cmake/scanplan_refine.cmake) # scanplan::refine: off-grid refinement (NLopt)
+scanplan_add_layer(scanplan DEPENDS scanplan_io scanplan_graph scanplan_geometry scanplan_scan scanplan_gallery scanplan_refine)
 
 # --- install and find_package(scanplan) -------------------------------------
 include(CMakePackageConfigHelpers)

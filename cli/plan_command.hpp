@@ -14,6 +14,7 @@
 #include <scanplan/io/plan_svg.hpp>
 #include <scanplan/io/plan_writer.hpp>
 #include <scanplan/io/scene.hpp>
+#include <scanplan/refine/refine_plan.hpp>
 #include <scanplan/scan/planner.hpp>
 
 #include <nlohmann/json.hpp>
@@ -42,7 +43,10 @@ inline const std::string plan_usage = std::string(
     "  --seed N        seed of the randomised parts (local search)\n"
     "  --ls-neighbours NP  local search: route neighbours re-planned with each standpoint (even, default 2)\n"
     "  --ls-iterations I   local search: passes over the standpoints (default 2)\n"
-    "  --ls-candidates C   local search: free candidates per subproblem (default 40)\n") +
+    "  --ls-candidates C   local search: free candidates per subproblem (default 40)\n"
+    "  --refine        after the plan is found, move each standpoint off the grid (within --refine-radius)\n"
+    "                  to shorten the tour, keeping coverage and registrability (summary: tour_length_grid)\n"
+    "  --refine-radius R   how far a standpoint may move [m] (default: the grid size)\n") +
     detail::parameter_flags_usage + std::string(
     "  --threads N     visibility threads (default: all)\n"
     "  -o FILE         write the plan GeoJSON (written also for infeasible scenes)\n"
@@ -66,9 +70,9 @@ inline bool is_one_of(const std::string& v, std::initializer_list<std::string_vi
 inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
     args a(argc, argv, 2,
            detail::with(detail::with(detail::parameter_flags(), {"--method", "--formulation", "--time-limit", "--seed", "-o", "--svg", "--threads",
-                                                    "--ls-neighbours", "--ls-iterations", "--ls-candidates"}),
+                                                    "--ls-neighbours", "--ls-iterations", "--ls-candidates", "--refine-radius"}),
                         detail::model_export_flags()),
-           detail::with(detail::parameter_switches(), {"--json", "--quiet", "--help"}));
+           detail::with(detail::parameter_switches(), {"--json", "--quiet", "--help", "--refine"}));
     if (a.has("--help")) {
         std::cout << plan_usage;
         return exit_ok;
@@ -138,6 +142,9 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
     if (opt.ls_neighbours % 2 != 0) throw args::usage("flag --ls-neighbours expects an even number");
     opt.ls_iterations = whole("--ls-iterations", opt.ls_iterations, 1);
     opt.ls_candidates = whole("--ls-candidates", opt.ls_candidates, 0);
+    if (a.has("--refine-radius") && !a.has("--refine")) throw args::usage("flag --refine-radius needs --refine");
+    const double refine_radius = a.number("--refine-radius", 0);
+    if (!(refine_radius >= 0) || !std::isfinite(refine_radius)) throw args::usage("flag --refine-radius expects a length >= 0");
     if (detail::export_models(a, file, g, opt, quiet)) return exit_ok;
     scan::plan p = a.has("--import-solution") ? detail::imported_plan(a, g, opt) : scan::solve_plan(g, opt);
     if (p.method.empty()) p.method = method;
@@ -145,6 +152,15 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
 
     const bool infeasible = p.status == termination::infeasible;
     const bool has_plan = !infeasible && !p.standpoints.empty();
+    if (has_plan && a.has("--refine")) {
+        refine::refine_options ro;
+        ro.radius = refine_radius;
+        ro.stop = &stop;
+        const auto r = refine::refine_plan(p, g, detail::registrability_flags(a, g.parameters), ro);
+        if (!quiet)
+            std::fprintf(stderr, "scanplan: refine: tour %.2f m on the grid -> %.2f m, %d of %zu standpoints moved (%d evaluations, %.2f s)\n",
+                         r.tour_before, r.tour_after, r.moved, p.standpoints.size(), r.evaluations, r.seconds);
+    }
     const nlohmann::json parameters = detail::parameters_json(g.parameters);
     std::vector<std::string> written;
     if (infeasible || has_plan) {
@@ -179,6 +195,11 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
             std::printf("standpoints    %zu (lower bound %.0f)\n", p.standpoints.size(), std::ceil(p.bound_standpoints - 1e-6));
             std::printf("tour length    %.2f m, %s (lower bound %.2f m)\n", p.tour_length, p.closed_tour ? "closed" : "open",
                         p.bound_tour_length);
+            if (p.refined) {
+                const auto moved = std::count(p.refined->moved.begin(), p.refined->moved.end(), 1);
+                std::printf("refined        %.2f m on the grid, %ld standpoints moved (bounds are the grid's)\n",
+                            p.refined->tour_length_grid, static_cast<long>(moved));
+            }
             std::printf("registration   %zu links, redundancy %d\n", p.registration.size(), p.redundancy);
             std::printf("optimal        %s (gap %.4g)\n", p.optimal ? "yes" : "no", p.gap);
             std::string route;

@@ -12,7 +12,9 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cmath>
 #include <fstream>
+#include <map>
 #include <string>
 
 namespace {
@@ -171,6 +173,49 @@ TEST_CASE("scanplan plan on the bundled scene writes a plan file of the spec") {
     CHECK(routes == 1);
     CHECK(candidates == 1);
     CHECK(plan["summary"]["tour_length"].get<double>() == doctest::Approx(summary["tour_length"].get<double>()));
+}
+
+TEST_CASE("scanplan plan --refine: standpoints off the grid within the radius, the grid tour in the summary") {
+    const std::string out = "/tmp/scanplan_cli_refined.geojson";
+    std::remove(out.c_str());
+    const auto r = run_stdout("plan --refine --json --quiet -o " + out);
+    REQUIRE(r.exit_code == 0);
+    const auto summary = nlohmann::json::parse(r.out);
+    REQUIRE(summary.contains("tour_length_grid"));
+    const double grid_tour = summary["tour_length_grid"].get<double>(), tour = summary["tour_length"].get<double>();
+    CHECK(tour <= grid_tour + 1e-9);
+    std::ifstream in(out);
+    REQUIRE(in);
+    const auto plan = nlohmann::json::parse(in);
+    const double grid = summary["parameters"]["grid_size"].get<double>();
+    nlohmann::json candidates, first_position, route;
+    std::map<int, nlohmann::json> position; // standpoint id -> where it stands
+    int refined = 0, standpoints = 0;
+    for (const auto& f : plan["features"]) {
+        const std::string role = f["properties"]["role"];
+        if (role == "candidate") candidates = f["geometry"]["coordinates"];
+        if (role == "route") route = f["geometry"]["coordinates"];
+        if (role == "standpoint") {
+            REQUIRE(f["properties"].contains("refined"));
+            refined += f["properties"]["refined"].get<bool>();
+            position[f["properties"]["id"].get<int>()] = f["geometry"]["coordinates"];
+            if (standpoints++ == 0) first_position = f["geometry"]["coordinates"];
+        }
+    }
+    CHECK(refined >= 1);
+    for (const auto& [id, at] : position) { // within one grid step of its candidate
+        const auto& c = candidates.at(static_cast<std::size_t>(id));
+        CHECK(std::hypot(at[0].get<double>() - c[0].get<double>(), at[1].get<double>() - c[1].get<double>()) <= grid + 1e-9);
+    }
+    REQUIRE(route.size() >= 2);
+    CHECK(route.front() == first_position);
+    for (const auto& f : plan["features"])
+        if (f["properties"]["role"] == "registration") { // links join where the standpoints stand
+            CHECK(f["geometry"]["coordinates"][0] == position.at(f["properties"]["a"].get<int>()));
+            CHECK(f["geometry"]["coordinates"][1] == position.at(f["properties"]["b"].get<int>()));
+        }
+    CHECK(run("plan --refine-radius 1 --quiet").exit_code == 2);
+    CHECK(run("plan --refine --refine-radius -1 --quiet").exit_code == 2);
 }
 
 TEST_CASE("Ctrl-C during a long OneStep solve: a clean stop within a second and a complete plan file") {

@@ -86,19 +86,8 @@ void check_plan(const g::scene_geometry& geo, const scan::plan& p, int redundanc
         const int a = p.standpoints[s], b = p.standpoints[(s + 1) % p.standpoints.size()];
         const auto path = geo.routes.path(a, b);
         REQUIRE(path.size() >= 2);
-        for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-            length += g::distance(path[i], path[i + 1]);
-            const g::point mid = 0.5 * (path[i] + path[i + 1]);
-            CHECK(test_support::in_polygon(geo.region, mid));
-            for (const auto& r : geo.restricted) CHECK_FALSE(test_support::in_polygon(r, mid));
-            for (const auto& w : geo.walls) {
-                auto sign = [](double v) { return (v > 1e-9) - (v < -1e-9); };
-                const int o1 = sign(g::cross(path[i + 1] - path[i], w.a - path[i])),
-                          o2 = sign(g::cross(path[i + 1] - path[i], w.b - path[i]));
-                const int o3 = sign(g::cross(w.b - w.a, path[i] - w.a)), o4 = sign(g::cross(w.b - w.a, path[i + 1] - w.a));
-                CHECK_FALSE((o1 * o2 < 0 && o3 * o4 < 0));
-            }
-        }
+        CHECK(test_support::in_free_space(geo, path));
+        length += test_support::polyline_length(path);
     }
     CHECK(p.tour_length == doctest::Approx(length).epsilon(1e-6));
 }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 namespace scanplan::test_support {
 
@@ -49,6 +50,32 @@ inline bool in_polygon(const geometry::polygon& p, geometry::point q) {
     for (const auto& h : p.holes)
         if (in_ring(h, q)) return false;
     return true;
+}
+
+/// Does the polyline stay in P, outside the restricted areas, crossing no
+/// wall (each piece's midpoint inside, no proper crossing with a wall)?
+inline bool in_free_space(const geometry::scene_geometry& geo, const std::vector<geometry::point>& path) {
+    namespace g = scanplan::geometry;
+    auto sign = [](double v) { return (v > 1e-9) - (v < -1e-9); };
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) {
+        const g::point mid = 0.5 * (path[i] + path[i + 1]);
+        if (!in_polygon(geo.region, mid)) return false;
+        for (const auto& r : geo.restricted)
+            if (in_polygon(r, mid)) return false;
+        for (const auto& w : geo.walls) {
+            const int o1 = sign(g::cross(path[i + 1] - path[i], w.a - path[i])),
+                      o2 = sign(g::cross(path[i + 1] - path[i], w.b - path[i]));
+            const int o3 = sign(g::cross(w.b - w.a, path[i] - w.a)), o4 = sign(g::cross(w.b - w.a, path[i + 1] - w.a));
+            if (o1 * o2 < 0 && o3 * o4 < 0) return false;
+        }
+    }
+    return true;
+}
+
+inline double polyline_length(const std::vector<geometry::point>& path) {
+    double length = 0;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i) length += geometry::distance(path[i], path[i + 1]);
+    return length;
 }
 
 } // namespace scanplan::test_support

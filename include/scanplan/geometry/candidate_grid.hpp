@@ -69,6 +69,42 @@ inline CGAL::Bounded_side locate(point c, const exact_polygon_with_holes& p) {
 
 } // namespace detail
 
+/// The spec's rule for a standpoint position: inside P, outside every
+/// restricted area, and at least `clearance` from every obstacle, restricted
+/// area and the boundary (exact). Used for the grid and for moved standpoints.
+class standpoint_test {
+public:
+    standpoint_test(const polygon& region, const std::vector<polygon>& restricted, double clearance,
+                    const geometry_tolerances& tol = {})
+        : P_(to_exact(region)), clearance_(clearance), filter_(tol.filter) {
+        walls_.add(region);
+        for (const polygon& p : restricted) {
+            walls_.add(p);
+            R_.push_back(to_exact(p));
+        }
+    }
+
+    /// Inside P (not on its boundary) and outside the restricted areas.
+    bool inside(point c) const { return detail::locate(c, P_) == CGAL::ON_BOUNDED_SIDE && !restricted(c); }
+    /// On or inside a restricted area.
+    bool restricted(point c) const {
+        for (const auto& e : R_)
+            if (detail::locate(c, e) != CGAL::ON_UNBOUNDED_SIDE) return true;
+        return false;
+    }
+    bool keeps_clearance(point c) const { return detail::keeps_clearance(c, walls_, clearance_, filter_); }
+    /// Where a standpoint may be: the whole rule.
+    bool admissible(point c) const { return keeps_clearance(c) && inside(c); }
+    const exact_polygon_with_holes& region() const { return P_; }
+    const std::vector<exact_polygon_with_holes>& restricted_areas() const { return R_; }
+
+private:
+    detail::edge_list walls_;
+    exact_polygon_with_holes P_;
+    std::vector<exact_polygon_with_holes> R_;
+    double clearance_, filter_;
+};
+
 /// Most grid points make_candidates enumerates (the bundled scenes need < 1e6).
 inline constexpr double max_grid_points = 1e7;
 
@@ -82,17 +118,7 @@ inline candidate_set make_candidates(const scene_description& s, const scene_reg
         minx = std::min(minx, p.x), miny = std::min(miny, p.y);
         maxx = std::max(maxx, p.x), maxy = std::max(maxy, p.y);
     }
-    detail::edge_list walls;
-    walls.add(r.region);
-    for (const polygon& p : r.restricted) walls.add(p);
-    const exact_polygon_with_holes P = to_exact(r.region);
-    std::vector<exact_polygon_with_holes> R;
-    for (const polygon& p : r.restricted) R.push_back(to_exact(p));
-    auto in_restricted = [&](point c) {
-        for (const auto& e : R)
-            if (detail::locate(c, e) != CGAL::ON_UNBOUNDED_SIDE) return true;
-        return false;
-    };
+    const standpoint_test test(r.region, r.restricted, par.clearance, tol);
     const double g = par.grid_size;
     // Refuse grids that cannot be enumerated (and whose counts would not fit a long).
     const double cols = std::floor((maxx - minx) / g) + 1, rows = std::floor((maxy - miny) / g) + 1;
@@ -106,20 +132,17 @@ inline candidate_set make_candidates(const scene_description& s, const scene_reg
     for (long j = 0; j <= nj; ++j)
         for (long i = 0; i <= ni; ++i) {
             const point c{minx + static_cast<double>(i) * g, miny + static_cast<double>(j) * g};
-            if (!detail::keeps_clearance(c, walls, par.clearance, tol.filter)) continue;
-            if (detail::locate(c, P) != CGAL::ON_BOUNDED_SIDE) continue;
-            if (in_restricted(c)) continue;
-            out.points.push_back(c);
+            if (test.admissible(c)) out.points.push_back(c);
         }
     for (std::size_t k = 0; k < s.fixed.size(); ++k) {
         const point f = s.fixed[k];
         const std::string name = "feature " + std::to_string(k < s.fixed_features.size() ? s.fixed_features[k] : -1) + " (fixed)";
-        if (detail::locate(f, P) == CGAL::ON_UNBOUNDED_SIDE)
+        if (detail::locate(f, test.region()) == CGAL::ON_UNBOUNDED_SIDE)
             throw invalid_argument("geometry.fixed_outside", name + ": lies outside P");
-        for (const auto& e : R)
+        for (const auto& e : test.restricted_areas())
             if (detail::locate(f, e) == CGAL::ON_BOUNDED_SIDE)
                 throw invalid_argument("geometry.fixed_restricted", name + ": lies inside a restricted area");
-        if (!detail::keeps_clearance(f, walls, par.clearance, tol.filter))
+        if (!test.keeps_clearance(f))
             out.warnings.push_back(name + ": closer than the clearance to a wall or restricted area");
         auto it = std::find(out.points.begin(), out.points.end(), f);
         int id = static_cast<int>(it - out.points.begin());

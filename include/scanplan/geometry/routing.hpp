@@ -47,41 +47,60 @@ inline std::vector<point> corner_nodes(const std::vector<polygon>& region, doubl
 
 } // namespace detail
 
+/// The straight-sight test of the routing graph: does the segment a-b keep
+/// `clearance` (less a slack) from every edge of the routable region?
+class clearance_test {
+public:
+    clearance_test(const std::vector<polygon>& candidate_region, double clearance, const geometry_tolerances& tol = {}) {
+        clear_ = std::max(clearance, tol.length);
+        test_ = clear_ * (1 - tol.clearance_slack);
+        std::vector<std::pair<point, point>> edges;
+        double minx = 0, maxx = 0, miny = 0, maxy = 0, total = 0;
+        bool first = true;
+        for (const polygon& p : candidate_region) {
+            auto add = [&](const ring& r) {
+                for (std::size_t i = 0; i < r.size(); ++i) {
+                    const point a = r[i], b = r[(i + 1) % r.size()];
+                    edges.emplace_back(a, b);
+                    total += distance(a, b);
+                    if (first) minx = maxx = a.x, miny = maxy = a.y, first = false;
+                    minx = std::min(minx, a.x), maxx = std::max(maxx, a.x), miny = std::min(miny, a.y), maxy = std::max(maxy, a.y);
+                }
+            };
+            add(p.outer);
+            for (const ring& h : p.holes) add(h);
+        }
+        empty_ = edges.empty();
+        if (empty_) return;
+        const double cell = std::max({total / static_cast<double>(edges.size()), (maxx - minx + maxy - miny) / 256, 4 * clear_});
+        idx_ = detail::segment_index(edges, cell, clear_);
+    }
+    bool empty() const { return empty_; }
+    double clearance() const { return clear_; }
+    bool keeps_clear(point a, point b) const { return detail::keeps_clear(idx_, a, b, test_); }
+
+private:
+    detail::segment_index idx_;
+    double clear_ = 0, test_ = 0;
+    bool empty_ = true;
+};
+
 /// Builds the routing graph over `candidate_region` (P minus restricted areas)
 /// and the geodesic distances among `candidates`.
 inline geodesic_routes compute_routes(const std::vector<polygon>& candidate_region, const std::vector<point>& candidates,
                                       double clearance, const geometry_tolerances& tol = {}) {
     geodesic_routes g;
     g.candidates = candidates;
-    const double clear = std::max(clearance, tol.length);
-    const double test = clear * (1 - tol.clearance_slack);
-    std::vector<std::pair<point, point>> edges;
-    double minx = 0, maxx = 0, miny = 0, maxy = 0, total = 0;
-    bool first = true;
-    for (const polygon& p : candidate_region) {
-        auto add = [&](const ring& r) {
-            for (std::size_t i = 0; i < r.size(); ++i) {
-                const point a = r[i], b = r[(i + 1) % r.size()];
-                edges.emplace_back(a, b);
-                total += distance(a, b);
-                if (first) minx = maxx = a.x, miny = maxy = a.y, first = false;
-                minx = std::min(minx, a.x), maxx = std::max(maxx, a.x), miny = std::min(miny, a.y), maxy = std::max(maxy, a.y);
-            }
-        };
-        add(p.outer);
-        for (const ring& h : p.holes) add(h);
-    }
+    const clearance_test sight(candidate_region, clearance, tol);
     const std::size_t n = candidates.size();
     g.distance.assign(n * n, geodesic_routes::unreachable);
     g.last_corner.assign(n * n, -1);
     g.corners_seen.assign(n, {});
-    if (edges.empty()) return g;
-    const double cell = std::max({total / static_cast<double>(edges.size()), (maxx - minx + maxy - miny) / 256, 4 * clear});
-    const detail::segment_index idx(edges, cell, clear);
+    if (sight.empty()) return g;
 
     // Corner nodes that keep the clearance themselves.
-    for (const point& c : detail::corner_nodes(candidate_region, clear * (1 + tol.corner_push)))
-        if (detail::keeps_clear(idx, c, c, test)) g.corners.push_back(c);
+    for (const point& c : detail::corner_nodes(candidate_region, sight.clearance() * (1 + tol.corner_push)))
+        if (sight.keeps_clear(c, c)) g.corners.push_back(c);
     const std::size_t k = g.corners.size();
     g.corner_distance.assign(k * k, geodesic_routes::unreachable);
     g.corner_next.assign(k * k, -1);
@@ -89,7 +108,7 @@ inline geodesic_routes compute_routes(const std::vector<polygon>& candidate_regi
         g.corner_distance[i * k + i] = 0;
         g.corner_next[i * k + i] = static_cast<std::int32_t>(i);
         for (std::size_t j = i + 1; j < k; ++j)
-            if (detail::keeps_clear(idx, g.corners[i], g.corners[j], test)) {
+            if (sight.keeps_clear(g.corners[i], g.corners[j])) {
                 const double d = distance(g.corners[i], g.corners[j]);
                 g.corner_distance[i * k + j] = g.corner_distance[j * k + i] = d;
                 g.corner_next[i * k + j] = static_cast<std::int32_t>(j);
@@ -111,12 +130,12 @@ inline geodesic_routes compute_routes(const std::vector<polygon>& candidate_regi
         }
     for (std::size_t a = 0; a < n; ++a)
         for (std::size_t c = 0; c < k; ++c)
-            if (detail::keeps_clear(idx, candidates[a], g.corners[c], test)) g.corners_seen[a].push_back(static_cast<std::int32_t>(c));
+            if (sight.keeps_clear(candidates[a], g.corners[c])) g.corners_seen[a].push_back(static_cast<std::int32_t>(c));
     // Direct sight among candidates.
     std::vector<std::uint8_t> direct(n * n, 0);
     for (std::size_t a = 0; a < n; ++a)
         for (std::size_t b = a + 1; b < n; ++b)
-            if (detail::keeps_clear(idx, candidates[a], candidates[b], test)) direct[a * n + b] = direct[b * n + a] = 1;
+            if (sight.keeps_clear(candidates[a], candidates[b])) direct[a * n + b] = direct[b * n + a] = 1;
     std::vector<double> via(k);
     for (std::size_t a = 0; a < n; ++a) {
         std::fill(via.begin(), via.end(), geodesic_routes::unreachable);
@@ -151,5 +170,67 @@ inline geodesic_routes compute_routes(const std::vector<polygon>& candidate_regi
         }
     return g;
 }
+
+/// Geodesic travel between arbitrary points (standpoints moved off the grid),
+/// over the corner graph of computed routes: straight when in sight, else
+/// through the corners each end sees. Valid while `routes` lives.
+class free_point_router {
+public:
+    free_point_router(const geodesic_routes& routes, const std::vector<polygon>& candidate_region, double clearance,
+                      const geometry_tolerances& tol = {})
+        : routes_(&routes), sight_(candidate_region, clearance, tol) {}
+
+    /// The corners in straight sight of p.
+    std::vector<std::int32_t> corners_seen(point p) const {
+        std::vector<std::int32_t> out;
+        for (std::size_t c = 0; c < routes_->corners.size(); ++c)
+            if (sight_.keeps_clear(p, routes_->corners[c])) out.push_back(static_cast<std::int32_t>(c));
+        return out;
+    }
+    /// Geodesic distance a -> b given the corners each sees (unreachable: infinity).
+    double distance(point a, const std::vector<std::int32_t>& seen_a, point b, const std::vector<std::int32_t>& seen_b) const {
+        return best(a, seen_a, b, seen_b).length;
+    }
+    double distance(point a, point b) const { return distance(a, corners_seen(a), b, corners_seen(b)); }
+    /// The travelled polyline a -> b (empty when unreachable).
+    std::vector<point> path(point a, point b) const {
+        const auto r = best(a, corners_seen(a), b, corners_seen(b));
+        if (!(r.length < geodesic_routes::unreachable)) return {};
+        std::vector<point> out{a};
+        const std::size_t k = routes_->corners.size();
+        for (std::int32_t c = r.first; c >= 0;) {
+            out.push_back(routes_->corners[c]);
+            if (c == r.last) break;
+            c = routes_->corner_next[static_cast<std::size_t>(c) * k + r.last];
+        }
+        out.push_back(b);
+        return out;
+    }
+    bool in_sight(point a, point b) const { return sight_.keeps_clear(a, b); }
+
+private:
+    struct leg {
+        double length = geodesic_routes::unreachable;
+        std::int32_t first = -1, last = -1; ///< corners entered and left (-1: straight)
+    };
+    leg best(point a, const std::vector<std::int32_t>& seen_a, point b, const std::vector<std::int32_t>& seen_b) const {
+        leg r;
+        if (a == b) return {0.0, -1, -1};
+        if (sight_.keeps_clear(a, b)) return {scanplan::geometry::distance(a, b), -1, -1};
+        const std::size_t k = routes_->corners.size();
+        for (std::int32_t c0 : seen_a) {
+            const double d0 = scanplan::geometry::distance(a, routes_->corners[c0]);
+            const double* row = routes_->corner_distance.data() + static_cast<std::size_t>(c0) * k;
+            for (std::int32_t c1 : seen_b) {
+                const double v = d0 + row[c1] + scanplan::geometry::distance(routes_->corners[c1], b);
+                if (v < r.length) r = {v, c0, c1};
+            }
+        }
+        return r;
+    }
+
+    const geodesic_routes* routes_;
+    clearance_test sight_;
+};
 
 } // namespace scanplan::geometry

@@ -130,7 +130,6 @@ inline void write_plan_svg(std::ostream& os, const scan::plan& p, const geometry
         for (int k : d.conflict_segments) os << line(g.segments[k].a, g.segments[k].b, "");
         os << "</g>\n";
     } else {
-        auto at = [&](int c) { return g.candidates.at(static_cast<std::size_t>(c)); };
         if (!p.standpoints.empty()) {
             std::string pts;
             for (const auto& q : detail::route_polyline(p, g)) pts += detail::cat({X(q.x), ",", Y(q.y), " "});
@@ -139,11 +138,11 @@ inline void write_plan_svg(std::ostream& os, const scan::plan& p, const geometry
         }
         os << "<g id=\"registration\" stroke=\"#2e8b3e\" stroke-width=\"2\" stroke-dasharray=\"6 4\">";
         for (const auto& l : p.registration)
-            os << line(at(l.a), at(l.b), "");
+            os << line(detail::position_of(p, g, l.a), detail::position_of(p, g, l.b), "");
         os << "</g>\n";
         os << "<g id=\"standpoints\" font-size=\"10\" text-anchor=\"middle\">";
         for (std::size_t k = 0; k < p.standpoints.size(); ++k) {
-            const point q = at(p.standpoints[k]);
+            const point q = detail::standpoint_position(p, g, k);
             os << "<g class=\"standpoint\"><circle cx=\"" << X(q.x) << "\" cy=\"" << Y(q.y)
                << "\" r=\"9\" fill=\"white\" stroke=\"#1f4e9c\" stroke-width=\"2\"/><text x=\"" << X(q.x) << "\" y=\""
                << detail::fixed_number((maxy - q.y) * scale + margin_px + 3.5, 2) << "\">" << k + 1 << "</text></g>";
@@ -162,6 +161,8 @@ inline void write_plan_svg(std::ostream& os, const scan::plan& p, const geometry
     } else {
         rows.push_back(detail::cat({"standpoints: ", std::to_string(p.standpoints.size())}));
         rows.push_back(detail::cat({"tour length: ", detail::fixed_number(p.tour_length, 1), " m", p.closed_tour ? "" : " (open)"}));
+        if (p.refined)
+            rows.push_back(detail::cat({"on the grid: ", detail::fixed_number(p.refined->tour_length_grid, 1), " m (refined)"}));
         rows.push_back(detail::cat({"optimal: ", p.optimal ? "yes" : "no"}));
         if (!p.optimal) rows.push_back(detail::cat({"status: ", to_string(p.status)}));
     }

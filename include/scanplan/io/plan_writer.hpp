@@ -5,6 +5,7 @@
 
 #include <scanplan/core/error.hpp>
 #include <scanplan/core/status.hpp>
+#include <scanplan/io/detail/atomic_file.hpp>
 #include <scanplan/geometry/scene_geometry.hpp>
 #include <scanplan/scan/plan.hpp>
 
@@ -215,21 +216,35 @@ inline nlohmann::json feature(const nlohmann::json& geometry, nlohmann::json pro
     return {{"type", "Feature"}, {"geometry", geometry}, {"properties", std::move(properties)}};
 }
 
-/// The route through the standpoints in order along the geodesic paths
-/// (a straight leg where no path is known), back to the first when closed.
+/// Where standpoint k of the route stands: its candidate, or its refined position.
+inline geometry::point standpoint_position(const scan::plan& p, const geometry::scene_geometry& g, std::size_t k) {
+    if (p.refined && k < p.refined->positions.size()) return p.refined->positions[k];
+    return g.candidates.at(static_cast<std::size_t>(p.standpoints.at(k)));
+}
+
+/// Where the standpoint with candidate id c stands (for registration edges).
+inline geometry::point position_of(const scan::plan& p, const geometry::scene_geometry& g, int c) {
+    const auto it = std::find(p.standpoints.begin(), p.standpoints.end(), c);
+    if (it == p.standpoints.end()) return g.candidates.at(static_cast<std::size_t>(c));
+    return standpoint_position(p, g, static_cast<std::size_t>(it - p.standpoints.begin()));
+}
+
+/// The route through the standpoints in order along the geodesic paths (the
+/// refined legs when refined; a straight leg where no path is known), back
+/// to the first when closed.
 inline std::vector<geometry::point> route_polyline(const scan::plan& p, const geometry::scene_geometry& g) {
     std::vector<geometry::point> out;
     const auto& sp = p.standpoints;
     if (sp.empty()) return out;
-    auto at = [&](int c) { return g.candidates.at(static_cast<std::size_t>(c)); };
-    out.push_back(at(sp.front()));
+    out.push_back(standpoint_position(p, g, 0));
     const std::size_t legs = p.closed_tour && sp.size() > 1 ? sp.size() : sp.size() - 1;
     const bool routed = g.routes.size() == g.candidates.size() && !g.routes.distance.empty();
     for (std::size_t k = 0; k < legs; ++k) {
         const int a = sp[k], b = sp[(k + 1) % sp.size()];
         std::vector<geometry::point> leg;
-        if (routed) leg = g.routes.path(a, b);
-        if (leg.size() < 2) leg = {at(a), at(b)};
+        if (p.refined && k < p.refined->legs.size()) leg = p.refined->legs[k];
+        else if (routed) leg = g.routes.path(a, b);
+        if (leg.size() < 2) leg = {standpoint_position(p, g, k), standpoint_position(p, g, (k + 1) % sp.size())};
         for (std::size_t i = 1; i < leg.size(); ++i)
             if (!(leg[i] == out.back())) out.push_back(leg[i]);
     }
@@ -263,6 +278,7 @@ inline nlohmann::json plan_summary(const scan::plan& p, const geometry::scene_ge
     s["parameters"] = parameters_in_force.is_null() ? nlohmann::json::object() : parameters_in_force;
     s["status"] = std::string(to_string(p.status));
     s["closed_tour"] = p.closed_tour;
+    if (p.refined && !infeasible) s["tour_length_grid"] = p.refined->tour_length_grid;
     if (infeasible) {
         const auto d = diagnosis ? *diagnosis : diagnose_infeasible(g);
         s["reason"] = p.reason.empty() ? d.reason : p.reason;
@@ -282,7 +298,6 @@ inline nlohmann::json plan_geojson(const scan::plan& p, const geometry::scene_ge
     using nlohmann::json;
     const bool infeasible = p.status == termination::infeasible;
     auto pos = [&](geometry::point q) { return detail::position(to_scene, q); };
-    auto cand = [&](int c) { return g.candidates.at(static_cast<std::size_t>(c)); };
     json features = json::array();
     infeasibility_diagnosis d;
     if (infeasible) d = diagnose_infeasible(g);
@@ -290,8 +305,10 @@ inline nlohmann::json plan_geojson(const scan::plan& p, const geometry::scene_ge
         for (std::size_t k = 0; k < p.standpoints.size(); ++k) {
             const int c = p.standpoints[k];
             const bool fixed = std::find(g.fixed.begin(), g.fixed.end(), c) != g.fixed.end();
-            features.push_back(detail::feature({{"type", "Point"}, {"coordinates", pos(cand(c))}},
-                                               {{"role", "standpoint"}, {"id", c}, {"order", k}, {"fixed", fixed}}));
+            json props = {{"role", "standpoint"}, {"id", c}, {"order", k}, {"fixed", fixed}};
+            if (p.refined) props["refined"] = k < p.refined->moved.size() && p.refined->moved[k] != 0;
+            features.push_back(detail::feature({{"type", "Point"}, {"coordinates", pos(detail::standpoint_position(p, g, k))}},
+                                               std::move(props)));
         }
         if (!p.standpoints.empty()) {
             json line = json::array();
@@ -301,7 +318,7 @@ inline nlohmann::json plan_geojson(const scan::plan& p, const geometry::scene_ge
         }
         for (const auto& l : p.registration)
             features.push_back(detail::feature(
-                {{"type", "LineString"}, {"coordinates", json::array({pos(cand(l.a)), pos(cand(l.b))})}},
+                {{"type", "LineString"}, {"coordinates", json::array({pos(detail::position_of(p, g, l.a)), pos(detail::position_of(p, g, l.b))})}},
                 {{"role", "registration"}, {"a", l.a}, {"b", l.b}, {"wall_overlap", l.wall_overlap}, {"floor_overlap", l.floor_overlap}}));
     }
     {
@@ -342,41 +359,6 @@ void write_plan_geojson(std::ostream& os, const scan::plan& p, const geometry::s
                         const nlohmann::json& parameters_in_force) {
     write_plan_geojson(os, p, g, to_scene_of(scn), parameters_in_force);
 }
-
-namespace detail {
-
-/// Writes `path` through `path.tmp` and an atomic rename: a reader sees the old
-/// file or the whole new one, never half of it. Throws io_error("<id>").
-inline void write_file_atomically(const std::string& path, const std::string& id,
-                                  const std::function<void(std::ostream&)>& write) {
-    const std::string tmp = path + ".tmp";
-    auto fail = [&](const std::string& why) {
-        std::error_code ignored;
-        std::filesystem::remove(tmp, ignored);
-        throw io_error(id, path, why);
-    };
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) fail(cat({"cannot create ", tmp, ": ", std::strerror(errno)}));
-        try {
-            write(out);
-        } catch (...) {
-            out.close();
-            std::error_code ignored;
-            std::filesystem::remove(tmp, ignored);
-            throw;
-        }
-        out.flush();
-        if (!out) fail(cat({"write to ", tmp, " failed"}));
-        out.close();
-        if (out.fail()) fail(cat({"closing ", tmp, " failed"}));
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) fail(cat({"cannot rename ", tmp, ": ", ec.message()}));
-}
-
-} // namespace detail
 
 /// write_plan_geojson to `path` (via `path.tmp` and an atomic rename).
 /// Throws scanplan::io_error("plan.write") on failure; no partial file is left.

@@ -3,7 +3,9 @@
 #pragma once
 
 #include "../core/status.hpp"
+#include "../geometry/point.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,6 +16,15 @@ struct registration_link {
     int a = 0, b = 0;
     double wall_overlap = 0.0;  ///< L_ab [m]
     double floor_overlap = 0.0; ///< A_ab [m^2]
+};
+
+/// What off-grid refinement (refine::refine_plan) did to a plan: where each
+/// standpoint stands now and the route legs between them.
+struct refinement {
+    std::vector<geometry::point> positions;              ///< per standpoint, in route order
+    std::vector<char> moved;                             ///< per standpoint: left its candidate
+    std::vector<std::vector<geometry::point>> legs;      ///< leg k: standpoint k -> k + 1 (closed: last -> first)
+    double tour_length_grid = 0.0;                       ///< the tour before refinement [m]
 };
 
 struct plan {
@@ -31,6 +42,9 @@ struct plan {
     long long nodes = 0;                       ///< branch-and-cut nodes over all levels
     double time_s = 0.0;
     std::string reason;                        ///< why there is no plan (infeasible), in words
+    /// Set by refinement: positions off the grid and the new legs. The proof
+    /// fields above (optimal, gap, bound_*) still describe the grid plan.
+    std::optional<refinement> refined;
 };
 
 } // namespace scanplan::scan
