@@ -1,6 +1,7 @@
 // The scanplan program: subcommands over the library: solve MPS models, tsp,
 // inspect scenes, plan surveys. Errors go to stderr with exit code 2.
 #include "exit_codes.hpp"
+#include "footprints_command.hpp"
 #include "inspect_command.hpp"
 #include "plan_command.hpp"
 #include "solve_command.hpp"
@@ -51,6 +52,7 @@ constexpr const char* usage =
     "  tsp FILE.tsp          solve a TSPLIB instance exactly (see scanplan tsp --help)\n"
     "  inspect SCENE.geojson scene geometry: candidates, coverage, overlaps (see scanplan inspect --help)\n"
     "  plan [SCENE.geojson]  plan a survey: standpoints, registration network, route (see scanplan plan --help)\n"
+    "  scene-from-footprints FOOTPRINTS -o SCENE  building footprints (OSM XML, GeoJSON) to a scene\n"
     "  version               print the version\n";
 
 } // namespace
@@ -68,6 +70,7 @@ int main(int argc, char** argv) {
         if (command == "tsp") return scanplan::cli::tsp_command(argc, argv, stop_requested);
         if (command == "inspect") return scanplan::cli::inspect_command(argc, argv, stop_requested);
         if (command == "plan") return scanplan::cli::plan_command(argc, argv, stop_requested);
+        if (command == "scene-from-footprints") return scanplan::cli::footprints_command(argc, argv);
         if (command == "version") {
             std::cout << "scanplan 0.1.0\n";
             return scanplan::cli::exit_ok;

@@ -1,4 +1,4 @@
-# libFuzzer targets for the readers (scene, MPS, TSPLIB), built when
+# libFuzzer targets for the readers (scene, MPS, TSPLIB, footprints), built when
 # SCANPLAN_BUILD_FUZZERS is on (clang only); each runs as a bounded CTest test (label fuzz).
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "SCANPLAN_BUILD_FUZZERS needs clang (configure with CXX=clang++): libFuzzer comes with clang")
@@ -6,11 +6,11 @@ endif()
 set(SCANPLAN_FUZZ_SECONDS 30 CACHE STRING "Length in seconds of each bounded fuzz run (the CTest tests labelled fuzz)")
 set(_scanplan_fuzz_flags -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
 
-foreach(target scene mps tsplib)
+foreach(target scene mps tsplib footprints)
   add_executable(fuzz_${target} fuzz_${target}.cpp)
   target_compile_options(fuzz_${target} PRIVATE ${_scanplan_fuzz_flags})
   target_link_options(fuzz_${target} PRIVATE ${_scanplan_fuzz_flags})
-  if(target STREQUAL "scene")
+  if(target STREQUAL "scene" OR target STREQUAL "footprints")
     target_link_libraries(fuzz_${target} PRIVATE scanplan::geometry)
   else()
     target_link_libraries(fuzz_${target} PRIVATE scanplan::io)
