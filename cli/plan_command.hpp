@@ -46,7 +46,8 @@ inline const std::string plan_usage = std::string(
     "  --ls-candidates C   local search: free candidates per subproblem (default 40)\n"
     "  --refine        after the plan is found, move each standpoint off the grid (within --refine-radius)\n"
     "                  to shorten the tour, keeping coverage and registrability (summary: tour_length_grid)\n"
-    "  --refine-radius R   how far a standpoint may move [m] (default: the grid size)\n") +
+    "  --refine-radius R   how far a standpoint may move [m] (default: the grid size); the refinement\n"
+    "                  stops at --time-limit too (its own budget, after the solve) or at Ctrl-C\n") +
     detail::parameter_flags_usage + std::string(
     "  --threads N     visibility threads (default: all)\n"
     "  -o FILE         write the plan GeoJSON (written also for infeasible scenes)\n"
@@ -156,6 +157,7 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
         refine::refine_options ro;
         ro.radius = refine_radius;
         ro.stop = &stop;
+        ro.time_limit_s = time_limit; // a budget of its own, after the solve's
         const auto r = refine::refine_plan(p, g, detail::registrability_flags(a, g.parameters), ro);
         if (!quiet)
             std::fprintf(stderr, "scanplan: refine: tour %.2f m on the grid -> %.2f m, %d of %zu standpoints moved (%d evaluations, %.2f s)\n",
