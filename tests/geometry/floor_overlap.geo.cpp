@@ -5,6 +5,8 @@
 
 #include <doctest/doctest.h>
 
+#include "../support/shipped_scenes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -150,14 +152,9 @@ struct former_midpoint {
     }
 };
 
-g::scene_geometry load(const std::string& name) {
-    const auto s = scanplan::io::read_scene(std::string(SCANPLAN_TEST_DATA) + "/scenes/" + name + ".geojson");
-    return g::compute_scene_geometry(s.description);
-}
-
 /// Former midpoint numbers against the exact ones on every pair of a shipped scene.
 void compare_with_former(const std::string& name, double bound) {
-    const auto geo = load(name);
+    const auto geo = scanplan::test::shipped_geometry(name);
     const former_midpoint old(geo, 0.1);
     double worst = 0;
     long flips = 0;
@@ -170,6 +167,18 @@ void compare_with_former(const std::string& name, double bound) {
     MESSAGE(name << ": " << geo.overlaps.size() << " pairs, max |exact - former midpoint| = " << worst << " m^2, " << flips
                  << " pairs flip against A_min = " << amin << " m^2");
     CHECK(worst <= bound); // the former rule's own error (confirmed by 0.005 m bands on the worst pairs)
+}
+
+/// area(a ∩ b) by CGAL's exact Boolean intersection (Epeck), the independent answer.
+double exact_intersection_area(const g::exact_polygon& a, const g::exact_polygon& b) {
+    std::vector<g::exact_polygon_with_holes> parts;
+    CGAL::intersection(a, b, std::back_inserter(parts));
+    g::exact_number exact = 0;
+    for (const auto& part : parts) {
+        exact += part.outer_boundary().area();
+        for (auto h = part.holes_begin(); h != part.holes_end(); ++h) exact -= CGAL::abs(h->area());
+    }
+    return CGAL::to_double(exact);
 }
 
 } // namespace
@@ -258,14 +267,7 @@ TEST_CASE("floor overlap: a room with columns against CGAL's exact polygon inter
             CAPTURE(i);
             CAPTURE(j);
             const g::exact_polygon a = v.engine->compute_exact(g::to_exact(at[i])), b = v.engine->compute_exact(g::to_exact(at[j]));
-            std::vector<g::exact_polygon_with_holes> parts;
-            CGAL::intersection(a, b, std::back_inserter(parts));
-            g::exact_number exact = 0;
-            for (const auto& part : parts) {
-                exact += part.outer_boundary().area();
-                for (auto h = part.holes_begin(); h != part.holes_end(); ++h) exact -= CGAL::abs(h->area());
-            }
-            const double want = CGAL::to_double(exact);
+            const double want = exact_intersection_area(a, b);
             CHECK(overlap(v, at[i], at[j], 0, 1e4) == doctest::Approx(want).epsilon(1e-9).scale(1));
             ++checked;
         }
@@ -273,7 +275,7 @@ TEST_CASE("floor overlap: a room with columns against CGAL's exact polygon inter
 }
 
 TEST_CASE("floor overlap: a shipped scene, pipeline A_pq against a fine band estimate and CGAL") {
-    const auto geo = load("mlstruct_302");
+    const auto geo = scanplan::test::shipped_geometry("mlstruct_302");
     const auto& par = geo.parameters;
     REQUIRE(geo.overlaps.size() > 1000);
     // Every 997th pair with some overlap: the fine band estimate (0.005 m bands).
@@ -296,18 +298,11 @@ TEST_CASE("floor overlap: a shipped scene, pipeline A_pq against a fine band est
     for (std::size_t k = 0; k < geo.overlaps.size(); k += 4999) {
         const auto& o = geo.overlaps[k];
         const auto a = engine.compute_exact(g::to_exact(geo.candidates[o.p])), b = engine.compute_exact(g::to_exact(geo.candidates[o.q]));
-        std::vector<g::exact_polygon_with_holes> parts;
-        CGAL::intersection(a, b, std::back_inserter(parts));
-        g::exact_number exact = 0;
-        for (const auto& part : parts) {
-            exact += part.outer_boundary().area();
-            for (auto h = part.holes_begin(); h != part.holes_end(); ++h) exact -= CGAL::abs(h->area());
-        }
         const auto rp = g::detail::make_floor_region(geo.candidates[o.p], geo.visibility[o.p], 0, 1e5);
         const auto rq = g::detail::make_floor_region(geo.candidates[o.q], geo.visibility[o.q], 0, 1e5);
         CAPTURE(o.p);
         CAPTURE(o.q);
-        CHECK(g::detail::floor_overlap(rp, rq, tol) == doctest::Approx(CGAL::to_double(exact)).epsilon(1e-9).scale(1));
+        CHECK(g::detail::floor_overlap(rp, rq, tol) == doctest::Approx(exact_intersection_area(a, b)).epsilon(1e-9).scale(1));
     }
 }
 

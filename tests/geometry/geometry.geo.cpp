@@ -6,6 +6,7 @@
 #include <doctest/doctest.h>
 
 #include "../support/independent_checks.hpp"
+#include "../support/shipped_scenes.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -443,13 +444,8 @@ sampling_check check_by_sampling(const g::scene_geometry& geo, double h, int row
     return c;
 }
 
-g::scene_geometry load(const std::string& name) {
-    const auto s = scanplan::io::read_scene(std::string(SCANPLAN_TEST_DATA) + "/scenes/" + name + ".geojson");
-    return g::compute_scene_geometry(s.description);
-}
-
 void check_scene(const std::string& name, int expected_candidates) {
-    const auto geo = load(name);
+    const auto geo = scanplan::test::shipped_geometry(name);
     CHECK(std::abs(static_cast<int>(geo.candidates.size()) - expected_candidates) <= expected_candidates / 100);
     CHECK(geo.wall_length > 0);
     CHECK(geo.coverable_length + geo.uncoverable_length == doctest::Approx(geo.wall_length));
@@ -472,7 +468,7 @@ TEST_CASE("shipped scenes load and compute: the smaller ones") {
 TEST_CASE("independent sampling check of coverage on waterloo_c and mlstruct_302") {
     for (std::string name : {"waterloo_c", "mlstruct_302"}) {
         CAPTURE(name);
-        const auto geo = load(name);
+        const auto geo = scanplan::test::shipped_geometry(name);
         const auto c = check_by_sampling(geo, 0.05, 23);
         CHECK(c.sampled_coverable == doctest::Approx(c.exact_coverable).epsilon(0.005));
         CHECK(c.rows > 100);
@@ -488,7 +484,7 @@ TEST_SUITE("long") {
         check_scene("delft_oldtown", 2554);
     }
     TEST_CASE("brute-force check of the uncoverable parts and of segment rows (delft_oldtown)") {
-        const auto geo = load("delft_oldtown");
+        const auto geo = scanplan::test::shipped_geometry("delft_oldtown");
         long seen = 0;
         for (const auto& u : geo.uncoverable)
             for (std::size_t p = 0; p < geo.candidates.size(); ++p) seen += ray_sees(geo, geo.candidates[p], u.wall, 0.5 * (u.t0 + u.t1));
@@ -510,7 +506,7 @@ TEST_SUITE("long") {
     TEST_CASE("independent sampling check of coverage on bavaria_block and mlstruct_748") {
         for (std::string name : {"bavaria_block", "mlstruct_748"}) {
             CAPTURE(name);
-            const auto geo = load(name);
+            const auto geo = scanplan::test::shipped_geometry(name);
             const auto c = check_by_sampling(geo, 0.05, 23);
             CHECK(c.sampled_coverable == doctest::Approx(c.exact_coverable).epsilon(0.005));
             CHECK(static_cast<double>(c.row_mismatches) <= 0.005 * static_cast<double>(c.row_entries));

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "../support/independent_checks.hpp"
+#include "../support/shipped_scenes.hpp"
 
 #include <scanplan/geometry/compute_scene_geometry.hpp>
 #include <scanplan/graph/algorithms.hpp>
@@ -24,8 +25,7 @@ const g::scene_geometry& scene(const std::string& name) {
     static std::map<std::string, g::scene_geometry> cache;
     auto it = cache.find(name);
     if (it == cache.end()) {
-        const auto s = io::read_scene(std::string(SCANPLAN_TEST_DATA) + "/scenes/" + name + ".geojson");
-        it = cache.emplace(name, g::compute_scene_geometry(s.description)).first;
+        it = cache.emplace(name, test::shipped_geometry(name)).first;
     }
     return it->second;
 }

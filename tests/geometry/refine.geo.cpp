@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "../support/independent_checks.hpp"
+#include "../support/shipped_scenes.hpp"
 
 #include <scanplan/geometry/compute_scene_geometry.hpp>
 #include <scanplan/graph/algorithms.hpp>
@@ -22,10 +23,6 @@ using namespace scanplan;
 namespace g = scanplan::geometry;
 
 namespace {
-
-g::scene_description read(const std::string& name) {
-    return io::read_scene(std::string(SCANPLAN_TEST_DATA) + "/scenes/" + name + ".geojson").description;
-}
 
 /// A 30 x 4 m corridor, range 12 m, incidence 80 degrees, grid 2 m.
 g::scene_description corridor() {
@@ -183,7 +180,7 @@ void check_refined_scenes(std::initializer_list<const char*> names, double time_
     for (const char* name : names) {
         const std::string scene_name = name;
         CAPTURE(scene_name);
-        const auto desc = read(name);
+        const auto desc = test::shipped_scene(name);
         const auto geo = g::compute_scene_geometry(desc);
         scan::plan_options o;
         o.lim.time_limit_s = time_limit;

@@ -13,6 +13,32 @@
 using namespace scanplan;
 using graph::weighted_edge;
 
+namespace {
+
+/// A small linear congruential generator: rnd(m) in 0..m-1, the same sequence everywhere.
+struct lcg {
+    unsigned s;
+    int operator()(int m) {
+        s = s * 1103515245u + 12345u;
+        return static_cast<int>((s >> 16) % static_cast<unsigned>(m));
+    }
+};
+
+/// Does a path join 0 and t in the graph without the nodes of mask `blocked`?
+bool joined_without(int n, const std::vector<std::pair<int, int>>& e, unsigned blocked, int t) {
+    std::vector<char> seen(static_cast<std::size_t>(n), 0);
+    std::vector<int> queue{0};
+    seen[0] = 1;
+    for (std::size_t h = 0; h < queue.size(); ++h)
+        for (const auto& [a, b] : e) {
+            const int o = a == queue[h] ? b : b == queue[h] ? a : -1;
+            if (o >= 0 && !seen[o] && !(blocked >> o & 1u)) seen[o] = 1, queue.push_back(o);
+        }
+    return seen[t] != 0;
+}
+
+} // namespace
+
 TEST_CASE("graph components of a known graph, by threshold") {
     const std::vector<weighted_edge> e = {{0, 1, 1.0}, {1, 2, 1.0}, {3, 4, 1.0}, {4, 5, 0.2}, {6, 6, 1.0}};
     const auto c = graph::components(7, e, 0.5);
@@ -116,11 +142,7 @@ TEST_CASE("graph bridges on a long path need no recursion") {
 }
 
 TEST_CASE("graph minimum cuts agree with enumeration of all shores on random graphs") {
-    unsigned s = 77;
-    auto rnd = [&s](int m) {
-        s = s * 1103515245u + 12345u;
-        return static_cast<int>((s >> 16) % static_cast<unsigned>(m));
-    };
+    lcg rnd{77};
     for (int trial = 0; trial < 60; ++trial) {
         const int n = 2 + rnd(6);
         std::vector<weighted_edge> e;
@@ -178,11 +200,7 @@ TEST_CASE("graph minimum vertex cut: a diamond and a ladder, by hand") {
 
 TEST_CASE("graph minimum vertex cuts agree with enumeration of all separators on random graphs") {
     // Sparse graphs with zero weights and disconnected terminals included.
-    unsigned s = 4242;
-    auto rnd = [&s](int m) {
-        s = s * 1103515245u + 12345u;
-        return static_cast<int>((s >> 16) % static_cast<unsigned>(m));
-    };
+    lcg rnd{4242};
     for (int trial = 0; trial < 300; ++trial) {
         const int n = 2 + rnd(7), t = n - 1, sparsity = 1 + rnd(4);
         std::vector<std::pair<int, int>> e;
@@ -193,16 +211,7 @@ TEST_CASE("graph minimum vertex cuts agree with enumeration of all separators on
         for (double& x : w) x = rnd(4) * 0.3;
         double best = std::numeric_limits<double>::infinity();
         for (unsigned cut = 0; cut < (1u << n); ++cut) {
-            if ((cut & 1u) || (cut >> t & 1u)) continue;
-            std::vector<char> seen(static_cast<std::size_t>(n), 0);
-            std::vector<int> queue{0};
-            seen[0] = 1;
-            for (std::size_t h = 0; h < queue.size(); ++h)
-                for (const auto& [a, b] : e) {
-                    const int o = a == queue[h] ? b : b == queue[h] ? a : -1;
-                    if (o >= 0 && !seen[o] && !(cut >> o & 1u)) seen[o] = 1, queue.push_back(o);
-                }
-            if (seen[t]) continue;
+            if ((cut & 1u) || (cut >> t & 1u) || joined_without(n, e, cut, t)) continue;
             double x = 0;
             for (int k = 0; k < n; ++k)
                 if (cut >> k & 1u) x += w[k];
@@ -220,15 +229,7 @@ TEST_CASE("graph minimum vertex cuts agree with enumeration of all separators on
             CHECK(sum == doctest::Approx(c.value));
             CHECK(!(cut & 1u));
             CHECK(!(cut >> t & 1u));
-            std::vector<char> seen(static_cast<std::size_t>(n), 0);
-            std::vector<int> queue{0};
-            seen[0] = 1;
-            for (std::size_t h = 0; h < queue.size(); ++h)
-                for (const auto& [a, b] : e) {
-                    const int o = a == queue[h] ? b : b == queue[h] ? a : -1;
-                    if (o >= 0 && !seen[o] && !(cut >> o & 1u)) seen[o] = 1, queue.push_back(o);
-                }
-            CHECK(!seen[t]);
+            CHECK(!joined_without(n, e, cut, t));
         }
     }
 }
