@@ -113,7 +113,6 @@ public:
         if (geometry::distance(c, origin) > radius_ || !try_position(k, c, needy, t)) return false;
         const double length = legs_through(k, c, t.corners);
         if (!(length < current - opt_.min_gain)) return false;
-        t.fixed = false;
         t.moved = true;
         s = std::move(t);
         return true;
@@ -129,21 +128,12 @@ public:
             r.positions.push_back(s.at);
             r.moved.push_back(s.moved ? 1 : 0);
         }
-        const std::size_t legs = closed_ && n > 1 ? n : n - 1;
-        double length = 0;
-        for (std::size_t k = 0; k < legs; ++k) {
+        for (std::size_t k = 0; k < legs(); ++k) {
             const stand& a = stands_[k];
             const stand& b = stands_[(k + 1) % n];
-            if (!a.moved && !b.moved) {
-                const int ia = ids_[k], ib = ids_[(k + 1) % n];
-                length += g_.routes(ia, ib);
-                r.legs.push_back(g_.routes.path(ia, ib));
-            } else {
-                length += router_.distance(a.at, a.corners, b.at, b.corners);
-                r.legs.push_back(router_.path(a.at, b.at));
-            }
+            r.legs.push_back(!a.moved && !b.moved ? g_.routes.path(ids_[k], ids_[(k + 1) % n]) : router_.path(a.at, b.at));
         }
-        p.tour_length = length;
+        p.tour_length = tour();
         p.registration.clear();
         for (std::size_t a = 0; a < n; ++a)
             for (std::size_t b = a + 1; b < n; ++b) {
@@ -161,8 +151,7 @@ public:
     double tour() const {
         const std::size_t n = stands_.size();
         double length = 0;
-        const std::size_t legs = closed_ && n > 1 ? n : (n == 0 ? 0 : n - 1);
-        for (std::size_t k = 0; k < legs; ++k) {
+        for (std::size_t k = 0; k < legs(); ++k) {
             const stand& a = stands_[k];
             const stand& b = stands_[(k + 1) % n];
             length += (!a.moved && !b.moved) ? g_.routes(ids_[k], ids_[(k + 1) % n])
@@ -172,6 +161,12 @@ public:
     }
 
 private:
+    /// Route legs: k -> k + 1, and last -> first when closed.
+    std::size_t legs() const {
+        const std::size_t n = stands_.size();
+        return closed_ && n > 1 ? n : (n == 0 ? 0 : n - 1);
+    }
+
     struct stand {
         geometry::point at;
         geometry::ring vis;
@@ -206,12 +201,11 @@ private:
         t.corners = router_.corners_seen(c);
         engine_.compute(c, g_.parameters, t.vis, t.parts);
         if (t.vis.size() < 3) return false;
-        for (std::size_t s : needy) {
-            std::vector<const std::vector<geometry::wall_part>*> lists{&t.parts};
-            for (std::size_t j = 0; j < stands_.size(); ++j)
-                if (j != k && stands_[j].moved) lists.push_back(&stands_[j].parts);
+        std::vector<const std::vector<geometry::wall_part>*> lists{&t.parts}; // c and the other moved standpoints
+        for (std::size_t j = 0; j < stands_.size(); ++j)
+            if (j != k && stands_[j].moved) lists.push_back(&stands_[j].parts);
+        for (std::size_t s : needy)
             if (!observations_.observed_together(lists, g_.segments[s])) return false;
-        }
         t.floor = observations_.floor_region(c, t.vis);
         for (const auto& [a, b] : links_) {
             if (a != k && b != k) continue;
