@@ -163,7 +163,8 @@ TEST_CASE("an open tour is a path, and an impossible scene is infeasible with a 
 TEST_CASE("OneStep gives the brute-force optimum: fewest standpoints, then the shortest tour") {
     for (const auto& rows : std::vector<std::vector<std::vector<int>>>{{{0}, {3}, {8}, {11}, {5, 6}},
                                                                         {{0, 4}, {3, 7}, {9, 10}, {1, 2, 6}},
-                                                                        {{0}, {11}}}) {
+                                                                        {{0}, {11}},
+                                                                        {{0}, {3}}}) { // the last: every candidate off the bottom row is only in longer tours
         const auto g = grid_scene(rows, true);
         scan::plan_options one;
         one.method = "onestep";

@@ -2,6 +2,7 @@
 // standpoints, then the shortest geodesic tour over every candidate pair.
 #pragma once
 
+#include "detail/tour_bounds.hpp"
 #include "two_step.hpp"
 
 #include <algorithm>
@@ -14,13 +15,17 @@ namespace scanplan::scan {
 inline constexpr int max_onestep_candidates = 700;
 
 /// OneStep. Level 1 is TwoStep's (the count, proven there); level 2
-/// minimizes the geodesic tour over tour-edge variables y_pq in {0, 1, 2}
-/// for every reachable pair of candidates, with degree rows y(delta(p)) =
+/// minimizes the geodesic tour over tour-edge variables y_pq in {0, 1} (in
+/// {0, 1, 2} for a closed tour of two) for every reachable pair of
+/// candidates, with degree rows y(delta(p)) =
 /// 2 x_p, the standpoint count held at its optimum, the covering and
 /// network constraints of level 1, and generalized subtour cuts y(delta(S))
 /// >= 2 (x_i + x_j - 1) (by max-flow at fractional points; the paper
 /// formulation only at integral ones). An open tour gets a depot at distance
-/// 0 from every candidate. `start` (a plan of the same scene, e.g. TwoStep's
+/// 0 from every candidate. The default formulation leaves out the
+/// candidates and pairs that no route as short as the start's can use
+/// (detail::tour_bounds) and reports that class's bound on every route when
+/// the search stops before the LP bound passes it. `start` (a plan of the same scene, e.g. TwoStep's
 /// or LocalSearch's) is the MIP start; without one TwoStep runs first.
 inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options& opt, const plan* start = nullptr) {
     detail::check_plan_options(opt);
@@ -45,11 +50,41 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
     tp.in_tour.assign(n, 1);
     tp.depot = !opt.closed_tour;
     tp.max_chosen = z1 - static_cast<int>(g.fixed.size());
+    // Bounds (default formulation): no route as short as the start's uses these candidates or steps.
+    std::vector<std::vector<int>> groups = np.rows;
+    for (int f : g.fixed) groups.push_back({f});
+    const detail::tour_bounds bounds(n, [&](int a, int b) { return g.routes(a, b); }, std::move(groups), opt.closed_tour);
+    const double ub = first.tour_length + 1e-7 * std::max(1.0, first.tour_length);
+    const double any_route = np.paper ? 0.0 : bounds.any_route();
+    std::vector<char> in_start(n, 0);
+    for (int v : first.standpoints) in_start[v] = 1;
+    np.banned.assign(n, 0);
+    if (!np.paper)
+        for (int v = 0; v < n; ++v)
+            if (!in_start[v] && !np.fixed[v] && bounds.through_node(v) > ub) np.banned[v] = 1;
+    std::vector<char> start_step(static_cast<std::size_t>(n) * n, 0);
+    for (std::size_t i = 0; i + 1 < first.standpoints.size() + (opt.closed_tour ? 1 : 0); ++i) {
+        const int a = first.standpoints[i], b = first.standpoints[(i + 1) % first.standpoints.size()];
+        start_step[static_cast<std::size_t>(a) * n + b] = start_step[static_cast<std::size_t>(b) * n + a] = 1;
+    }
+    const bool two_node_tour = opt.closed_tour && z1 == 2; // else every step is taken at most once
+    long pairs = 0;
     for (int a = 0; a < n; ++a)
         for (int b = a + 1; b < n; ++b) {
             const double c = g.routes(a, b);
-            if (c < geometry::geodesic_routes::unreachable) tp.edges.push_back({a, b, c, 0.0, 2.0});
+            if (!(c < geometry::geodesic_routes::unreachable)) continue;
+            ++pairs;
+            const bool kept = np.paper || start_step[static_cast<std::size_t>(a) * n + b] ||
+                              (!np.banned[a] && !np.banned[b] && bounds.through_step(a, b) <= ub);
+            if (kept) tp.edges.push_back({a, b, c, 0.0, two_node_tour ? 2.0 : 1.0});
         }
+    if (!np.paper)
+        opt.log(log_level::info, "tour bounds: every route >= " + std::to_string(any_route) + " m; no route <= " +
+                                     std::to_string(first.tour_length) + " m uses " +
+                                     std::to_string(std::count(np.banned.begin(), np.banned.end(), 1)) + " of " +
+                                     std::to_string(n) + " candidates or " +
+                                     std::to_string(pairs - static_cast<long>(tp.edges.size())) + " of " +
+                                     std::to_string(pairs) + " steps (left out)");
     if (tp.depot)
         for (int a = 0; a < n; ++a) tp.edges.push_back({a, n, 0.0, 0.0, 1.0});
     std::vector<int> cycle = first.standpoints;
@@ -58,7 +93,6 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
     lim.time_limit_s = std::max(0.0, opt.lim.time_limit_s - clock.elapsed_s());
     const detail::level_result r = detail::solve_tour_level(np, tp, cycle, {lim, opt.log, opt.seed});
     out.nodes += r.nodes;
-    out.bound_tour_length = r.bound;
     if (r.has_solution) {
         std::vector<int> order = r.order;
         if (tp.depot) order.erase(order.begin());
@@ -66,7 +100,10 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
     }
     out.status = !level1_proven && r.status == termination::optimal ? first.status : r.status;
     out.optimal = level1_proven && r.status == termination::optimal;
-    out.gap = r.gap;
+    out.bound_tour_length = r.status == termination::optimal ? r.bound : std::max(r.bound, any_route);
+    out.gap = r.status == termination::optimal
+                  ? r.gap
+                  : std::max(0.0, out.tour_length - out.bound_tour_length) / std::max(1.0, out.tour_length);
     out.time_s = clock.elapsed_s();
     return out;
 }
