@@ -95,6 +95,7 @@ public:
             lo_[n_ + i] = p.row_lower[i] * rowscale_[i];
             up_[n_ + i] = p.row_upper[i] * rowscale_[i];
         }
+        rows_valid_ = false;
         slack_basis();
         status_ = termination::not_solved;
     }
@@ -125,6 +126,7 @@ public:
         const int i = m_;
         for (std::size_t k = 0; k < cols.size(); ++k)
             if (vals[k] != 0.0) col_[cols[k]].emplace_back(i, vals[k] * colscale_[cols[k]] * r);
+        rows_valid_ = false;
         rowscale_.push_back(r);
         lo_.push_back(lower * r);
         up_.push_back(upper * r);
@@ -196,6 +198,7 @@ public:
         y_ = std::move(y);
         m_ = next;
         need_refactor_ = true;
+        rows_valid_ = false;
         return map;
     }
 
@@ -223,6 +226,7 @@ public:
             if (vals[k] != 0.0) column.emplace_back(rows[k], vals[k] * rowscale_[rows[k]] * s);
         const int j = n_;
         col_.push_back(std::move(column));
+        rows_valid_ = false;
         colscale_.push_back(s);
         auto at = [j](auto& v) { return v.begin() + j; };
         lo_.insert(at(lo_), lower / s);
@@ -402,6 +406,16 @@ public:
 private:
     using vec = Eigen::VectorXd;
     struct singular_basis {}; ///< thrown inside solve() when a basis cannot be repaired
+
+    // ---- row access: a row-wise copy of the structural matrix, rebuilt after changes
+    void ensure_rows() {
+        if (rows_valid_ && static_cast<int>(row_.size()) == m_) return;
+        row_.assign(static_cast<std::size_t>(m_), {});
+        row_nnz_ = 0;
+        for (int j = 0; j < n_; ++j)
+            for (auto [i, a] : col_[j]) row_[i].emplace_back(j, a), ++row_nnz_;
+        rows_valid_ = true;
+    }
 
     // ---- column access (structural j < n_, logical n_ + i is -e_i) -----------
     double dot_column(int j, const vec& v) const {
@@ -807,6 +821,8 @@ private:
         };
         std::vector<candidate> cands;
         std::vector<double> arow(n_ + m_, 0.0);
+        std::vector<int> touched;           // the columns arow holds this iteration
+        std::vector<char> in_row(n_, 0);
         for (;;) {
             if (auto t = limit_reached(clock); t != termination::not_solved) return t;
             if (factor_.updates() >= opt_.refactor_interval) {
@@ -835,9 +851,34 @@ private:
             rho[r] = 1.0;
             factor_.btran(rho);
             cands.clear();
-            for (int j = 0; j < n_ + m_; ++j) {
+            // Pivot row alpha_r = rho^T [A -I] on the nonbasic columns: row-wise
+            // over the rows rho touches when that is cheaper (rho is often sparse).
+            touched.clear();
+            {
+                ensure_rows();
+                std::size_t work = 0;
+                for (int i = 0; i < m_; ++i)
+                    if (rho[i] != 0.0) work += row_[i].size() + 1;
+                if (2 * work < row_nnz_ + static_cast<std::size_t>(m_)) {
+                    for (int i = 0; i < m_; ++i) {
+                        const double ri = rho[i];
+                        if (ri == 0.0) continue;
+                        for (auto [j, a] : row_[i]) {
+                            if (!in_row[j]) in_row[j] = 1, arow[j] = 0.0, touched.push_back(j);
+                            arow[j] += ri * a;
+                        }
+                        arow[n_ + i] = -ri;
+                        touched.push_back(n_ + i);
+                    }
+                    for (int j : touched)
+                        if (j < n_) in_row[j] = 0;
+                } else {
+                    for (int j = 0; j < n_ + m_; ++j)
+                        if (stat_[j] != basis_status::basic) arow[j] = dot_column(j, rho), touched.push_back(j);
+                }
+            }
+            for (int j : touched) {
                 if (stat_[j] == basis_status::basic) continue;
-                arow[j] = dot_column(j, rho);
                 if (is_fixed(j)) continue;
                 const double t = -s * arow[j];
                 const double dj = d_[j];
@@ -860,25 +901,32 @@ private:
                 if (recheck()) continue;
                 return termination::infeasible;
             }
-            std::sort(cands.begin(), cands.end(), [](const candidate& a, const candidate& b) { return a.ratio < b.ratio; });
-            std::vector<double> suffix_harris(cands.size() + 1, inf);
-            for (std::size_t k = cands.size(); k-- > 0;) suffix_harris[k] = std::min(suffix_harris[k + 1], cands[k].harris);
             // Walk the breakpoints: pass (flip) whole Harris groups of boxed
-            // variables while the dual objective keeps improving.
+            // variables while the dual objective keeps improving. Each group
+            // (the remaining candidates whose ratio is within the smallest
+            // Harris bound among them) is partitioned to the front in one
+            // scan; usually only one or two groups are looked at.
             double slope = delta;
             std::size_t k = 0, flips_end = 0;
             int q = -1;
             double q_ratio = 0.0;
             while (k < cands.size()) {
-                const double bound = suffix_harris[k];
-                std::size_t e = k;
-                double drop = 0.0;
-                while (e < cands.size() && cands[e].ratio <= bound) {
-                    const int j = cands[e].j;
-                    drop += cands[e].abs_t * (is_boxed(j) ? up_[j] - lo_[j] : inf);
-                    ++e;
+                double bound = inf;
+                for (std::size_t g = k; g < cands.size(); ++g) bound = std::min(bound, cands[g].harris);
+                auto mid = std::partition(cands.begin() + static_cast<std::ptrdiff_t>(k), cands.end(),
+                                          [bound](const candidate& c) { return c.ratio <= bound; });
+                std::size_t e = static_cast<std::size_t>(mid - cands.begin());
+                if (e == k) { // cannot happen with consistent tolerances; keep progress
+                    auto first = std::min_element(cands.begin() + static_cast<std::ptrdiff_t>(k), cands.end(),
+                                                  [](const candidate& a, const candidate& b) { return a.ratio < b.ratio; });
+                    std::iter_swap(cands.begin() + static_cast<std::ptrdiff_t>(k), first);
+                    e = k + 1;
                 }
-                if (e == k) e = k + 1; // cannot happen with consistent tolerances; keep progress
+                double drop = 0.0;
+                for (std::size_t g = k; g < e; ++g) {
+                    const int j = cands[g].j;
+                    drop += cands[g].abs_t * (is_boxed(j) ? up_[j] - lo_[j] : inf);
+                }
                 // Pass the group only if the leaving row stays clearly infeasible after its flips.
                 const bool passable = std::isfinite(drop) && slope - drop > opt_.tol.primal_feasibility;
                 if (passable && e < cands.size()) {
@@ -933,7 +981,7 @@ private:
             // Dual step.
             double theta_d = -s * q_ratio;
             if (stat_[q] == basis_status::at_zero) theta_d = d_[q] / arow[q];
-            for (int j = 0; j < n_ + m_; ++j)
+            for (int j : touched)
                 if (stat_[j] != basis_status::basic) d_[j] -= theta_d * arow[j];
             d_[leaving] = -theta_d;
             d_[q] = 0.0;
@@ -971,6 +1019,9 @@ private:
     simplex_options opt_{};
     int n_ = 0, m_ = 0;
     std::vector<std::vector<std::pair<int, double>>> col_;
+    std::vector<std::vector<std::pair<int, double>>> row_; ///< row-wise col_ (valid when rows_valid_)
+    std::size_t row_nnz_ = 0;
+    bool rows_valid_ = false;
     std::vector<double> lo_, up_, cost_, work_cost_;
     std::vector<double> colscale_, rowscale_;
     double sense_ = 1.0, offset_ = 0.0;
