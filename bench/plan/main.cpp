@@ -81,6 +81,14 @@ int main(int argc, char** argv) {
         for (std::size_t i = 0; i < methods.size(); ++i)
             std::printf(" | %-11s %8.1f %9.2f %7s", "", plans[i].time_s, plans[i].tour_length, gap_of(plans[i]).c_str());
         std::printf("\n");
+        // The goal for LocalSearch: within 1 % of OneStep's tour in at most a fifth of its time.
+        const auto at = [&](const char* m) {
+            const auto it = std::find(methods.begin(), methods.end(), m);
+            return it == methods.end() ? -1 : static_cast<int>(it - methods.begin());
+        };
+        if (const int ls = at("localsearch"), os = at("onestep"); ls >= 0 && os >= 0 && plans[os].tour_length > 0)
+            std::printf("%-14s LocalSearch / OneStep: tour %.4f, time %.3f (OneStep %s)\n", "", plans[ls].tour_length / plans[os].tour_length,
+                        plans[ls].time_s / std::max(1e-9, plans[os].time_s), plans[os].optimal ? "proven" : "stopped at the limit");
         std::fflush(stdout);
         scanplan::scan::plan_options one, two;
         one.lim.time_limit_s = two.lim.time_limit_s = time_limit;
