@@ -167,7 +167,8 @@ inline window_result improve_window(const geometry::scene_geometry& g, const std
 
 } // namespace detail
 
-/// LocalSearch (Algorithm 1): start from `start` (TwoStep's plan when null);
+/// LocalSearch (Algorithm 1): start from `start` (when null, TwoStep's plan
+/// with half the time limit);
 /// i = ls_iterations times, for every standpoint s in shuffled order (seeded
 /// by opt.seed), re-plan s and its np = ls_neighbours route neighbours (np/2
 /// on each side) with the OneStep model, the rest of the route fixed, and
@@ -181,7 +182,7 @@ inline plan solve_local_search(const geometry::scene_geometry& g, const plan_opt
                                                          std::to_string(opt.ls_neighbours));
     if (opt.ls_iterations < 1) throw invalid_argument("scan.ls_iterations", "local search needs at least one iteration");
     deadline clock(opt.lim);
-    plan out = start ? *start : solve_two_step(g, opt);
+    plan out = start ? *start : solve_two_step(g, detail::time_share(opt, 0.5));
     out.method = "localsearch";
     if (out.standpoints.size() < 2 || out.status == termination::infeasible) {
         out.time_s = clock.elapsed_s();

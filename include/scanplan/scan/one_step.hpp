@@ -26,7 +26,8 @@ inline constexpr int max_onestep_candidates = 700;
 /// candidates and pairs that no route as short as the start's can use
 /// (detail::tour_bounds) and reports that class's bound on every route when
 /// the search stops before the LP bound passes it. `start` (a plan of the same scene, e.g. TwoStep's
-/// or LocalSearch's) is the MIP start; without one TwoStep runs first.
+/// or LocalSearch's) is the MIP start; without one TwoStep runs first, with
+/// half the time limit.
 inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options& opt, const plan* start = nullptr) {
     detail::check_plan_options(opt);
     deadline clock(opt.lim);
@@ -35,7 +36,7 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
         throw invalid_argument("scan.too_large", "onestep puts every candidate pair in the LP and is limited to " +
                                                      std::to_string(max_onestep_candidates) + " candidates; this scene has " +
                                                      std::to_string(n) + " (use --method localsearch or a coarser --grid-size)");
-    plan first = start ? *start : solve_two_step(g, opt);
+    plan first = start ? *start : solve_two_step(g, detail::time_share(opt, 0.5));
     plan out = first;
     out.method = "onestep";
     if (first.standpoints.size() <= 1 || first.status == termination::infeasible) {

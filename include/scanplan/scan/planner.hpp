@@ -13,10 +13,11 @@
 namespace scanplan::scan {
 
 /// LS+OneStep: LocalSearch's plan as the MIP start of OneStep (the same
-/// optimum as OneStep, often sooner). The time limit covers both.
+/// optimum as OneStep, often sooner). The time limit covers both;
+/// LocalSearch (with its TwoStep start) has at most half of it.
 inline plan solve_ls_one_step(const geometry::scene_geometry& g, const plan_options& opt) {
     deadline clock(opt.lim);
-    const plan ls = solve_local_search(g, opt);
+    const plan ls = solve_local_search(g, detail::time_share(opt, 0.5));
     if (ls.standpoints.size() <= 1 || ls.status == termination::infeasible) {
         plan out = ls;
         out.method = "ls+onestep";

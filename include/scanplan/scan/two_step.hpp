@@ -13,6 +13,7 @@
 #include "plan_options.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,13 @@ inline void check_plan_options(const plan_options& opt) {
                                                       " is not supported (1 or 2)");
     if (opt.formulation != "default" && opt.formulation != "paper")
         throw invalid_argument("scan.formulation", "unknown formulation '" + opt.formulation + "' (default or paper)");
+}
+
+/// `opt` with `share` of its time limit: for a start plan (TwoStep before
+/// OneStep or LocalSearch) that must leave time to improve on it.
+inline plan_options time_share(plan_options opt, double share) {
+    if (std::isfinite(opt.lim.time_limit_s)) opt.lim.time_limit_s *= share;
+    return opt;
 }
 
 /// The covering problem of a whole scene over all candidates.
