@@ -17,6 +17,8 @@
 #include <functional>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <utility>
 #include <vector>
 
 namespace scanplan::refine {
@@ -68,6 +70,11 @@ public:
             const auto b = std::find(ids_.begin(), ids_.end(), l.b) - ids_.begin();
             if (static_cast<std::size_t>(a) < n && static_cast<std::size_t>(b) < n) links_.emplace_back(a, b);
         }
+        std::vector<char> in_plan(g.candidates.size(), 0);
+        for (int c : ids_) in_plan[static_cast<std::size_t>(c)] = 1;
+        for (const auto& e : g.registrability)
+            if (in_plan[static_cast<std::size_t>(e.p)] && in_plan[static_cast<std::size_t>(e.q)])
+                grid_pairs_[{std::min(e.p, e.q), std::max(e.p, e.q)}] = {true, e.wall_overlap, e.floor_overlap};
     }
 
     std::size_t size() const { return stands_.size(); }
@@ -227,9 +234,8 @@ private:
         const stand& y = stands_[b];
         const int ia = ids_[a], ib = ids_[b];
         if (!x.moved && !y.moved) { // the pipeline's own verdict for two candidates
-            for (const auto& e : g_.registrability)
-                if ((e.p == ia && e.q == ib) || (e.p == ib && e.q == ia)) return {true, e.wall_overlap, e.floor_overlap};
-            return {false, 0, 0};
+            const auto it = grid_pairs_.find({std::min(ia, ib), std::max(ia, ib)});
+            return it != grid_pairs_.end() ? it->second : pair_verdict{false, 0, 0};
         }
         const bool a_first = ia < ib;
         const stand& p = a_first ? x : y;
@@ -250,6 +256,7 @@ private:
     std::vector<int> ids_;
     std::vector<stand> stands_;
     std::vector<std::pair<std::size_t, std::size_t>> links_;
+    std::map<std::pair<int, int>, pair_verdict> grid_pairs_; ///< the registrability graph's edges between the plan's candidates
     int evaluations_ = 0;
 };
 
