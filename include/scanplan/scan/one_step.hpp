@@ -6,6 +6,7 @@
 #include "two_step.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,17 +18,17 @@ inline constexpr int max_onestep_candidates = 700;
 /// OneStep. Level 1 is TwoStep's (the count, proven there); level 2
 /// minimizes the geodesic tour over tour-edge variables y_pq in {0, 1} (in
 /// {0, 1, 2} for a closed tour of two) for every reachable pair of
-/// candidates, with degree rows y(delta(p)) =
-/// 2 x_p, the standpoint count held at its optimum, the covering and
+/// candidates, with degree rows y(delta(p)) = 2 x_p, the standpoint count
+/// held at its optimum, the covering and
 /// network constraints of level 1, and generalized subtour cuts y(delta(S))
 /// >= 2 (x_i + x_j - 1) (by max-flow at fractional points; the paper
 /// formulation only at integral ones). An open tour gets a depot at distance
 /// 0 from every candidate. The default formulation leaves out the
 /// candidates and pairs that no route as short as the start's can use
 /// (detail::tour_bounds) and reports that class's bound on every route when
-/// the search stops before the LP bound passes it. `start` (a plan of the same scene, e.g. TwoStep's
-/// or LocalSearch's) is the MIP start; without one TwoStep runs first, with
-/// half the time limit.
+/// the search stops before the LP bound passes it. `start` (a plan of the
+/// same scene, e.g. TwoStep's or LocalSearch's) is the MIP start; without
+/// one TwoStep runs first, with half the time limit.
 inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options& opt, const plan* start = nullptr) {
     detail::check_plan_options(opt);
     deadline clock(opt.lim);
@@ -51,18 +52,21 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
     tp.in_tour.assign(n, 1);
     tp.depot = !opt.closed_tour;
     tp.max_chosen = z1 - static_cast<int>(g.fixed.size());
-    // Bounds (default formulation): no route as short as the start's uses these candidates or steps.
-    std::vector<std::vector<int>> groups = np.rows;
-    for (int f : g.fixed) groups.push_back({f});
-    const detail::tour_bounds bounds(n, [&](int a, int b) { return g.routes(a, b); }, std::move(groups), opt.closed_tour);
+    // Bounds (default formulation only): no route as short as the start's uses these candidates or steps.
+    std::optional<detail::tour_bounds> bounds;
+    if (!np.paper) {
+        std::vector<std::vector<int>> groups = np.rows;
+        for (int f : g.fixed) groups.push_back({f});
+        bounds.emplace(n, [&](int a, int b) { return g.routes(a, b); }, std::move(groups), opt.closed_tour);
+    }
     const double ub = first.tour_length + 1e-7 * std::max(1.0, first.tour_length);
-    const double any_route = np.paper ? 0.0 : bounds.any_route();
+    const double any_route = bounds ? bounds->any_route() : 0.0;
     std::vector<char> in_start(n, 0);
     for (int v : first.standpoints) in_start[v] = 1;
     np.banned.assign(n, 0);
     if (!np.paper)
         for (int v = 0; v < n; ++v)
-            if (!in_start[v] && !np.fixed[v] && bounds.through_node(v) > ub) np.banned[v] = 1;
+            if (!in_start[v] && !np.fixed[v] && bounds->through_node(v) > ub) np.banned[v] = 1;
     std::vector<char> start_step(static_cast<std::size_t>(n) * n, 0);
     for (std::size_t i = 0; i + 1 < first.standpoints.size() + (opt.closed_tour ? 1 : 0); ++i) {
         const int a = first.standpoints[i], b = first.standpoints[(i + 1) % first.standpoints.size()];
@@ -76,7 +80,7 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
             if (!(c < geometry::geodesic_routes::unreachable)) continue;
             ++pairs;
             const bool kept = np.paper || start_step[static_cast<std::size_t>(a) * n + b] ||
-                              (!np.banned[a] && !np.banned[b] && bounds.through_step(a, b) <= ub);
+                              (!np.banned[a] && !np.banned[b] && bounds->through_step(a, b) <= ub);
             if (kept) tp.edges.push_back({a, b, c, 0.0, two_node_tour ? 2.0 : 1.0});
         }
     if (!np.paper)
