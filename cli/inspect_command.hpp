@@ -174,6 +174,7 @@ inline int inspect_command(int argc, char** argv, const std::atomic<bool>& stop)
         j["pairs"] = g.overlaps.size();
         j["registrability_edges"] = g.registrability.size();
         j["floor_faces"] = g.floor_faces.size();
+        j["floor_arrangement_faces"] = g.floor_arrangement_faces;
         j["routing_corners"] = g.routes.corners.size();
         j["unreachable_pairs"] = opt.routes ? nlohmann::json(unreachable) : nlohmann::json(nullptr);
         j["area"] = geometry::area(g.region);
@@ -196,7 +197,9 @@ inline int inspect_command(int argc, char** argv, const std::atomic<bool>& stop)
         std::printf("segments       %zu coverage segments, %zu uncoverable parts\n", g.segments.size(),
                     g.uncoverable.size() + g.dropped_walls.size());
         std::printf("registrability %zu edges among %zu pairs within 2 max_range\n", g.registrability.size(), g.overlaps.size());
-        if (g.parameters.observe_floor) std::printf("floor faces    %zu\n", g.floor_faces.size());
+        if (g.parameters.observe_floor)
+            std::printf("floor faces    %zu needed (of %zu faces of the arrangement seen by some candidate)\n",
+                        g.floor_faces.size(), g.floor_arrangement_faces);
         if (opt.routes) std::printf("routing        %zu corner nodes, %zu unreachable ordered pairs\n", g.routes.corners.size(), unreachable);
         std::printf("time           %.2f s (visibility %.2f, segments %.2f, overlaps %.2f, routing %.2f)\n", g.seconds.total,
                     g.seconds.visibility, g.seconds.segments, g.seconds.overlaps, g.seconds.routing);

@@ -69,8 +69,28 @@ double overlap(const scene_views& v, g::point p, g::point q, double dmin, double
 /// crossings of the ring: the floor raster's row rule, a method unlike Green's).
 void line_spans(const g::ring& r, g::point c, double dmin, double dmax, double yc, std::vector<double>& out) {
     out.clear();
-    std::vector<double> crossings;
-    g::detail::floor_raster::row_spans(r, c, dmin, dmax, yc, crossings, out);
+    const double dy = yc - c.y;
+    if (std::abs(dy) > dmax) return;
+    std::vector<double> xs;
+    for (std::size_t i = 0, n = r.size(); i < n; ++i) {
+        const g::point a = r[i], b = r[(i + 1) % n];
+        if ((a.y <= yc) != (b.y <= yc)) xs.push_back(a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y));
+    }
+    std::sort(xs.begin(), xs.end());
+    const double hw = std::sqrt(dmax * dmax - dy * dy);
+    const double hole = std::abs(dy) < dmin ? std::sqrt(dmin * dmin - dy * dy) : -1;
+    auto put = [&](double s0, double s1) {
+        if (s0 < s1) out.push_back(s0), out.push_back(s1);
+    };
+    for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
+        const double s0 = std::max(xs[k], c.x - hw), s1 = std::min(xs[k + 1], c.x + hw);
+        if (hole < 0) {
+            put(s0, s1);
+        } else {
+            put(s0, std::min(s1, c.x - hole));
+            put(std::max(s0, c.x + hole), s1);
+        }
+    }
 }
 
 double common_length(const std::vector<double>& a, const std::vector<double>& b) {

@@ -291,22 +291,61 @@ TEST_CASE("a custom registrability metric through the pipeline") {
     for (const auto& e : geo.registrability) CHECK(g::distance(geo.candidates[e.p], geo.candidates[e.q]) <= 3);
 }
 
-TEST_CASE("floor faces with observe_floor") {
+TEST_CASE("floor faces with observe_floor: hand-computed areas of the exact arrangement") {
     auto s = room(10, 10);
     s.parameters.grid_size = 5;
     s.parameters.observe_floor = true;
-    const auto one = g::compute_scene_geometry(s); // the single candidate (5, 5)
-    REQUIRE(one.candidates.size() == 1);
-    REQUIRE(one.floor_faces.size() == 1);
-    CHECK(one.floor_faces[0].area == doctest::Approx(100 - std::numbers::pi).epsilon(0.005));
-    s.fixed = {{2.5, 5}};
-    s.fixed_features = {1};
-    const auto two = g::compute_scene_geometry(s);
-    // Faces: seen by both, by (5, 5) only (the d_min disk round (2.5, 5)), by (2.5, 5) only.
-    CHECK(two.floor_faces.size() == 3);
-    double total = 0;
-    for (const auto& f : two.floor_faces) total += f.area;
-    CHECK(total == doctest::Approx(100).epsilon(0.005));
+    SUBCASE("one candidate at the centre: the room minus the d_min disk") {
+        const auto one = g::compute_scene_geometry(s);
+        REQUIRE(one.candidates.size() == 1);
+        REQUIRE(one.floor_faces.size() == 1);
+        CHECK(one.floor_arrangement_faces == 1);
+        CHECK(one.floor_faces[0].area == doctest::Approx(100 - std::numbers::pi).epsilon(1e-9));
+        CHECK(one.floor_faces[0].observers == std::vector<int>{0});
+        const g::point r = one.floor_faces[0].representative;
+        CHECK(g::distance(r, {5, 5}) > 1);
+        CHECK((r.x > 0 && r.x < 10 && r.y > 0 && r.y < 10));
+    }
+    SUBCASE("two candidates 2.5 m apart: each d_min disk is seen by the other only") {
+        s.fixed = {{2.5, 5}};
+        s.fixed_features = {1};
+        const auto two = g::compute_scene_geometry(s);
+        REQUIRE(two.candidates.size() == 2);
+        // Three faces are seen: by both, and the two disks; "both" contains each
+        // disk's observer set, so only the disks are needed.
+        CHECK(two.floor_arrangement_faces == 3);
+        REQUIRE(two.floor_faces.size() == 2);
+        for (const auto& f : two.floor_faces) {
+            CHECK(f.area == doctest::Approx(std::numbers::pi).epsilon(1e-9));
+            REQUIRE(f.observers.size() == 1);
+            const g::point other = two.candidates[1 - f.observers[0]];
+            CHECK(g::distance(f.representative, other) < 1); // inside the other's d_min disk
+        }
+    }
+    SUBCASE("a column's shadow: 100 - 4 (column) - 20 (shadow trapezoid) - pi (d_min disk)") {
+        add_obstacle(s, box(4, 4, 6, 6));
+        s.fixed = {{5, 1}};
+        s.fixed_features = {2};
+        const auto geo = g::compute_scene_geometry(s);
+        REQUIRE(geo.candidates.size() == 1); // (5, 5) lies in the column
+        REQUIRE(geo.floor_faces.size() == 1);
+        // Rays from (5, 1) past (4, 4) and (6, 4) reach y = 10 at x = 2 and 8:
+        // the trapezoid (2 + 6) / 2 * 6 = 24 minus the column's 4.
+        CHECK(geo.floor_faces[0].area == doctest::Approx(76 - std::numbers::pi).epsilon(1e-9));
+        const g::point r = geo.floor_faces[0].representative;
+        CHECK(scanplan::test_support::floor_sees(geo, {5, 1}, r));
+    }
+    SUBCASE("the range cutoff: d_max = 10 inside a 100 m room") {
+        auto big = room(100, 100);
+        big.parameters.grid_size = 50;
+        big.parameters.max_range = 10;
+        big.parameters.observe_floor = true;
+        const auto geo = g::compute_scene_geometry(big);
+        REQUIRE(geo.candidates.size() == 1);
+        REQUIRE(geo.floor_faces.size() == 1);
+        CHECK(geo.floor_faces[0].area == doctest::Approx(99 * std::numbers::pi).epsilon(1e-9));
+        CHECK(g::distance(geo.floor_faces[0].representative, {50, 50}) < 10);
+    }
 }
 
 // --- the scene reader ------------------------------------------------------

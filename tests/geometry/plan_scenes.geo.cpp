@@ -158,3 +158,66 @@ TEST_SUITE("long") {
         for (const char* name : {"waterloo_c", "mlstruct_302", "mlstruct_748", "bavaria_block"}) check_methods(name, 120.0);
     }
 }
+
+TEST_CASE("observe_floor on small_office: the floor faces and the plans, checked by direct sight tests") {
+    auto scene_in = io::read_scene(test::data_path("../../examples/scenes/small_office.geojson")).description;
+    scene_in.parameters.observe_floor = true;
+    const g::scene_geometry geo = g::compute_scene_geometry(scene_in);
+    REQUIRE(!geo.floor_faces.empty());
+    CHECK(geo.floor_arrangement_faces >= geo.floor_faces.size());
+    auto seen_by = [&](g::point x) {
+        std::vector<int> s;
+        for (int p = 0; p < static_cast<int>(geo.candidates.size()); ++p)
+            if (test_support::floor_sees(geo, geo.candidates[p], x)) s.push_back(p);
+        return s;
+    };
+    // Each face's representative is seen by exactly its observers. Faces thinner
+    // than double rounding (exact slivers where a d_min circle nearly passes
+    // through a corner) have no representable interior point: checked from 1e-6 m^2.
+    int wrong = 0, checked = 0;
+    for (const auto& f : geo.floor_faces) {
+        CHECK(f.area > -1e-12);
+        if (f.area < 1e-6) continue;
+        ++checked;
+        if (seen_by(f.representative) != f.observers) ++wrong;
+    }
+    CHECK(checked >= 0.95 * static_cast<double>(geo.floor_faces.size()));
+    CHECK(wrong == 0);
+    // Every floor point some candidate sees is covered by some face's row:
+    // a face whose observers it sees all of (samples on a skewed grid).
+    double x0 = geo.region.outer[0].x, x1 = x0, y0 = geo.region.outer[0].y, y1 = y0;
+    for (const auto& v : geo.region.outer) x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
+    std::vector<std::vector<int>> samples;
+    for (double y = y0 + 0.0731; y < y1; y += 0.2137)
+        for (double x = x0 + 0.0419; x < x1; x += 0.1973) {
+            auto s = seen_by({x, y});
+            if (!s.empty()) samples.push_back(std::move(s));
+        }
+    REQUIRE(samples.size() > 1000);
+    int unimplied = 0;
+    for (const auto& s : samples)
+        if (std::none_of(geo.floor_faces.begin(), geo.floor_faces.end(), [&](const g::floor_face& f) {
+                return std::includes(s.begin(), s.end(), f.observers.begin(), f.observers.end());
+            }))
+            ++unimplied;
+    CHECK(unimplied == 0);
+    // Plans with observe_floor see every sample, and need at least the wall-only plan's standpoints.
+    scan::plan_options opt;
+    opt.lim.time_limit_s = 60;
+    g::scene_geometry walls_only = geo;
+    walls_only.floor_faces.clear();
+    const scan::plan base = scan::solve_plan(walls_only, opt);
+    for (const char* method : {"twostep", "onestep"}) {
+        CAPTURE(method);
+        opt.method = method;
+        const scan::plan p = scan::solve_plan(geo, opt);
+        check_plan(geo, p, 1, true);
+        std::vector<char> on(geo.candidates.size(), 0);
+        for (int v : p.standpoints) on[v] = 1;
+        int missed = 0;
+        for (const auto& s : samples)
+            if (std::none_of(s.begin(), s.end(), [&](int v) { return on[v] != 0; })) ++missed;
+        CHECK(missed == 0);
+        if (p.optimal && base.optimal) CHECK(p.standpoints.size() >= base.standpoints.size());
+    }
+}

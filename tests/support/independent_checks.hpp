@@ -52,6 +52,24 @@ inline bool in_polygon(const geometry::polygon& p, geometry::point q) {
     return true;
 }
 
+/// Does a scanner at p see the floor point x: in the range annulus, inside P,
+/// and no wall of P crossing or touching the sight line (a direct test, not
+/// the visibility polygons).
+inline bool floor_sees(const geometry::scene_geometry& geo, geometry::point p, geometry::point x) {
+    namespace g = scanplan::geometry;
+    const double d = g::distance(p, x);
+    if (d < geo.parameters.min_range || d > geo.parameters.max_range || !in_polygon(geo.region, x)) return false;
+    auto side = [](g::point a, g::point b, g::point c) {
+        const double v = g::cross(b - a, c - a);
+        return (v > 0) - (v < 0);
+    };
+    for (const auto& w : geo.walls) {
+        const int o1 = side(p, x, w.a), o2 = side(p, x, w.b), o3 = side(w.a, w.b, p), o4 = side(w.a, w.b, x);
+        if (o1 * o2 <= 0 && o3 * o4 < 0) return false; // the wall meets the sight line strictly between p and x
+    }
+    return true;
+}
+
 /// Does the polyline stay in P, outside the restricted areas, crossing no
 /// wall (each piece's midpoint inside, no proper crossing with a wall)?
 inline bool in_free_space(const geometry::scene_geometry& geo, const std::vector<geometry::point>& path) {

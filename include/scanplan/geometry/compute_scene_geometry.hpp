@@ -80,9 +80,11 @@ scene_geometry compute_scene_geometry(const scene_description& scene, const geom
     g.registrability = registrability_graph(g, metric);
     g.seconds.registrability = since(t);
 
-    if (par.observe_floor) {
+    if (par.observe_floor && !stopped()) {
         t = clock::now();
-        g.floor_faces = compute_floor_faces(rasterize_floor(g.region, g.candidates, g.visibility, par, opt.tol));
+        floor_face_stats stats;
+        g.floor_faces = compute_floor_faces(g.walls, g.candidates, par, opt.tol, opt.threads, opt.stop, &stats);
+        g.floor_arrangement_faces = stats.seen_faces;
         g.seconds.floor = since(t);
     }
     if (stopped()) return g;

@@ -18,8 +18,6 @@ struct geometry_tolerances {
     /// to another V(q)'s boundary lies on it (a wall both see bounds the
     /// intersection once).
     double floor_boundary = 1e-7;
-    /// [m] cell size of the floor raster of the floor faces.
-    double floor_cell = 0.25;
     /// relative tolerance of double-precision prefilters before exact predicates.
     double filter = 1e-9;
 };

@@ -3,7 +3,6 @@
 #pragma once
 
 #include "detail/floor_overlap.hpp"
-#include "detail/floor_raster.hpp"
 #include "detail/run_on_threads.hpp"
 #include "geometry_tolerances.hpp"
 #include "scene_geometry.hpp"
@@ -15,27 +14,6 @@
 #include <vector>
 
 namespace scanplan::geometry {
-
-/// Every candidate's range-limited visibility polygon V(p) on the floor raster
-/// as cell masks (for the floor faces of `observe_floor`).
-struct floor_masks {
-    detail::floor_raster raster;
-    std::vector<detail::floor_mask> masks;
-    double cell_area() const { return raster.cell() * raster.cell(); }
-};
-
-inline floor_masks rasterize_floor(const polygon& region, const std::vector<point>& candidates,
-                                   const std::vector<ring>& visibility, const scene_parameters& par,
-                                   const geometry_tolerances& tol = {}) {
-    floor_masks out;
-    double minx = region.outer.empty() ? 0 : region.outer[0].x, miny = region.outer.empty() ? 0 : region.outer[0].y;
-    for (const point& p : region.outer) minx = std::min(minx, p.x), miny = std::min(miny, p.y);
-    out.raster = detail::floor_raster(minx, miny, tol.floor_cell);
-    out.masks.reserve(candidates.size());
-    for (std::size_t k = 0; k < candidates.size(); ++k)
-        out.masks.push_back(out.raster.rasterize(visibility[k], candidates[k], par.min_range, par.max_range));
-    return out;
-}
 
 /// Every candidate's V(p) as the oriented boundary pieces of the exact floor overlap.
 inline std::vector<detail::floor_region> floor_regions(const std::vector<point>& candidates, const std::vector<ring>& visibility,

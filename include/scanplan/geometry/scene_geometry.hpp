@@ -52,8 +52,8 @@ struct registrability_edge {
     double wall_overlap = 0, floor_overlap = 0;
 };
 
-/// A face of the arrangement of the floor visibility polygons (on the floor
-/// raster): all its points are seen by the same candidates.
+/// A face of the arrangement of the range-limited floor visibility regions
+/// (exact): all its points are seen by the same candidates.
 struct floor_face {
     point representative;
     double area = 0;
@@ -100,7 +100,8 @@ struct scene_geometry {
     double wall_length = 0, coverable_length = 0, uncoverable_length = 0;
     std::vector<pair_overlap> overlaps;    ///< every pair within 2 * max_range with a non-zero overlap
     std::vector<registrability_edge> registrability;
-    std::vector<floor_face> floor_faces;   ///< only with observe_floor
+    std::vector<floor_face> floor_faces;   ///< only with observe_floor: the faces whose rows are not implied
+    std::size_t floor_arrangement_faces = 0; ///< only with observe_floor: every seen face of the arrangement
     geodesic_routes routes;
     stage_seconds seconds;
     std::vector<std::string> warnings;
