@@ -334,6 +334,14 @@ TEST_CASE("floor faces with observe_floor: hand-computed areas of the exact arra
         CHECK(geo.floor_faces[0].area == doctest::Approx(76 - std::numbers::pi).epsilon(1e-9));
         const g::point r = geo.floor_faces[0].representative;
         CHECK(scanplan::test_support::floor_sees(geo, {5, 1}, r));
+        // Cut into a strip per curve: lines through the candidate, the column's
+        // corners and the circle's centre; the pieces add up to the same area.
+        g::floor_face_stats stats;
+        const auto cut = g::compute_floor_faces(geo.walls, geo.candidates, geo.parameters, {}, {1, nullptr, 1}, &stats);
+        CHECK(stats.strips >= 4);
+        REQUIRE(cut.size() == 1);
+        CHECK(cut[0].area == doctest::Approx(76 - std::numbers::pi).epsilon(1e-9));
+        CHECK(cut[0].observers == std::vector<int>{0});
     }
     SUBCASE("the range cutoff: d_max = 10 inside a 100 m room") {
         auto big = room(100, 100);

@@ -8,6 +8,7 @@
 #include <scanplan/geometry/compute_scene_geometry.hpp>
 #include <scanplan/graph/algorithms.hpp>
 #include <scanplan/io/scene.hpp>
+#include <scanplan/scan/detail/coverage_rows.hpp>
 #include <scanplan/scan/planner.hpp>
 
 #include <algorithm>
@@ -171,36 +172,52 @@ TEST_CASE("observe_floor on small_office: the floor faces and the plans, checked
             if (test_support::floor_sees(geo, geo.candidates[p], x)) s.push_back(p);
         return s;
     };
-    // Each face's representative is seen by exactly its observers. Faces thinner
-    // than double rounding (exact slivers where a d_min circle nearly passes
-    // through a corner) have no representable interior point: checked from 1e-6 m^2.
-    int wrong = 0, checked = 0;
-    for (const auto& f : geo.floor_faces) {
-        CHECK(f.area > -1e-12);
-        if (f.area < 1e-6) continue;
-        ++checked;
-        if (seen_by(f.representative) != f.observers) ++wrong;
-    }
-    CHECK(checked >= 0.95 * static_cast<double>(geo.floor_faces.size()));
-    CHECK(wrong == 0);
-    // Every floor point some candidate sees is covered by some face's row:
-    // a face whose observers it sees all of (samples on a skewed grid).
     double x0 = geo.region.outer[0].x, x1 = x0, y0 = geo.region.outer[0].y, y1 = y0;
     for (const auto& v : geo.region.outer) x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), y0 = std::min(y0, v.y), y1 = std::max(y1, v.y);
-    std::vector<std::vector<int>> samples;
+    std::vector<std::vector<int>> samples; // the observers of floor points on a skewed grid
     for (double y = y0 + 0.0731; y < y1; y += 0.2137)
         for (double x = x0 + 0.0419; x < x1; x += 0.1973) {
             auto s = seen_by({x, y});
             if (!s.empty()) samples.push_back(std::move(s));
         }
     REQUIRE(samples.size() > 1000);
-    int unimplied = 0;
-    for (const auto& s : samples)
-        if (std::none_of(geo.floor_faces.begin(), geo.floor_faces.end(), [&](const g::floor_face& f) {
-                return std::includes(s.begin(), s.end(), f.observers.begin(), f.observers.end());
-            }))
-            ++unimplied;
-    CHECK(unimplied == 0);
+    auto check_faces = [&](const std::vector<g::floor_face>& faces) {
+        // Each face's representative is seen by exactly its observers. Faces thinner
+        // than double rounding (exact slivers where a d_min circle nearly passes
+        // through a corner) have no representable interior point: checked from 1e-6 m^2.
+        int wrong = 0, checked = 0;
+        for (const auto& f : faces) {
+            CHECK(f.area > -1e-12);
+            if (f.area < 1e-6) continue;
+            ++checked;
+            if (seen_by(f.representative) != f.observers) ++wrong;
+        }
+        CHECK(checked >= 0.95 * static_cast<double>(faces.size()));
+        CHECK(wrong == 0);
+        // Every sample's requirement is implied by some face's row.
+        int unimplied = 0;
+        for (const auto& s : samples)
+            if (std::none_of(faces.begin(), faces.end(), [&](const g::floor_face& f) {
+                    return std::includes(s.begin(), s.end(), f.observers.begin(), f.observers.end());
+                }))
+                ++unimplied;
+        CHECK(unimplied == 0);
+    };
+    g::floor_face_stats one_strip, many_strips;
+    const auto whole = g::compute_floor_faces(geo.walls, geo.candidates, geo.parameters, {}, {0, nullptr, 1u << 30}, &one_strip);
+    CHECK(one_strip.strips == 1);
+    check_faces(whole);
+    // Cut into vertical strips (faces split at exact lines): the same rows once implied ones are dropped.
+    const auto cut = g::compute_floor_faces(geo.walls, geo.candidates, geo.parameters, {}, {0, nullptr, 60}, &many_strips);
+    CHECK(many_strips.strips >= 8);
+    check_faces(cut);
+    auto rows = [](const std::vector<g::floor_face>& faces) {
+        std::vector<std::vector<int>> r;
+        for (const auto& f : faces) r.push_back(f.observers);
+        return scan::detail::reduced_rows(r);
+    };
+    CHECK(rows(whole) == rows(cut));
+    CHECK(rows(whole) == rows(geo.floor_faces));
     // Plans with observe_floor see every sample, and need at least the wall-only plan's standpoints.
     scan::plan_options opt;
     opt.lim.time_limit_s = 60;

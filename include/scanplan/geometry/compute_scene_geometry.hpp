@@ -83,7 +83,7 @@ scene_geometry compute_scene_geometry(const scene_description& scene, const geom
     if (par.observe_floor && !stopped()) {
         t = clock::now();
         floor_face_stats stats;
-        g.floor_faces = compute_floor_faces(g.walls, g.candidates, par, opt.tol, opt.threads, opt.stop, &stats);
+        g.floor_faces = compute_floor_faces(g.walls, g.candidates, par, opt.tol, {opt.threads, opt.stop}, &stats);
         g.floor_arrangement_faces = stats.seen_faces;
         g.seconds.floor = since(t);
     }

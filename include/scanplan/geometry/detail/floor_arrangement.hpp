@@ -10,6 +10,8 @@
 #include <CGAL/Arrangement_2.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
+#include <CGAL/Cartesian.h>
+#include <CGAL/Exact_rational.h>
 
 #include <algorithm>
 #include <atomic>
@@ -22,7 +24,10 @@
 
 namespace scanplan::geometry::detail::floor_arrangement {
 
-using kernel = CGAL::Exact_predicates_exact_constructions_kernel;
+/// Exact rationals without lazy evaluation: the traits filter their own
+/// one-root numbers, and this is leaner and faster than Epeck here (measured).
+using kernel = CGAL::Cartesian<CGAL::Exact_rational>;
+using input_kernel = CGAL::Exact_predicates_exact_constructions_kernel; ///< the visibility polygons' kernel
 using base_traits = CGAL::Arr_circle_segment_traits_2<kernel>;
 
 /// The owners of a curve: the ids whose region boundary it is part of. Two
@@ -137,12 +142,17 @@ inline point approx(const base_traits::Point_2& p) { return {CGAL::to_double(p.x
 /// The boundary of {x in vis : dmin <= |x - c| <= dmax} (vis read even-odd)
 /// as x-monotone curves owned by `id`. vis has exact vertices, so edges along
 /// a wall are collinear with it in every candidate's region.
-inline void region_boundary(const CGAL::Polygon_2<kernel>& vis, const kernel::Point_2& c, double dmin, double dmax, int id,
+inline void region_boundary(const CGAL::Polygon_2<input_kernel>& vis, point centre, double dmin, double dmax, int id,
                             std::vector<x_curve>& out) {
     enum : int { inside_ring = 0, inside_outer = 1, inside_inner = 2 };
     std::vector<curve> curves;
+    auto cv = [](const input_kernel::Point_2& p) {
+        if constexpr (std::is_same_v<kernel, input_kernel>) return p;
+        else return kernel::Point_2(CGAL::exact(p.x()), CGAL::exact(p.y()));
+    };
+    const kernel::Point_2 c(centre.x, centre.y);
     for (auto e = vis.edges_begin(); e != vis.edges_end(); ++e)
-        if (!e->is_degenerate()) curves.emplace_back(base_traits::Curve_2(*e), owners{inside_ring});
+        if (!e->is_degenerate()) curves.emplace_back(base_traits::Curve_2(kernel::Segment_2(cv(e->source()), cv(e->target()))), owners{inside_ring});
     if (curves.empty()) return;
     curves.emplace_back(base_traits::Curve_2(c, kernel::FT(dmax), CGAL::COUNTERCLOCKWISE), owners{inside_outer});
     if (dmin > 0) curves.emplace_back(base_traits::Curve_2(c, kernel::FT(dmin), CGAL::COUNTERCLOCKWISE), owners{inside_inner});
@@ -153,6 +163,119 @@ inline void region_boundary(const CGAL::Polygon_2<kernel>& vis, const kernel::Po
     });
     for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e)
         if (e->face()->data() != e->twin()->face()->data()) out.emplace_back(e->curve(), owners{id});
+}
+
+/// The x-range and y-range of a set of x-monotone curves (approximate, in doubles).
+struct curve_bounds {
+    double x0 = std::numeric_limits<double>::infinity(), x1 = -x0, y0 = x0, y1 = -x0;
+    void add(const x_curve& cv) {
+        for (const auto* p : {&cv.left(), &cv.right()}) {
+            const point a = approx(*p);
+            x0 = std::min(x0, a.x), x1 = std::max(x1, a.x), y0 = std::min(y0, a.y), y1 = std::max(y1, a.y);
+        }
+        if (cv.is_circular()) { // the arc's top or bottom may lie between its ends
+            const auto circle = cv.supporting_circle();
+            const double oy = CGAL::to_double(circle.center().y()), r = std::sqrt(CGAL::to_double(circle.squared_radius()));
+            y0 = std::min(y0, oy - r), y1 = std::max(y1, oy + r);
+        }
+    }
+};
+
+/// A piece of a strip's boundary line inside one candidate's region.
+struct line_piece {
+    base_traits::Point_2 lo, hi; ///< lower and upper end (on the line)
+    int owner = 0;
+};
+
+/// The pieces of a strip's region boundaries that lie on one strip line:
+/// cut at every piece's ends into elementary intervals, each one curve owned
+/// by every candidate whose piece covers it (so the strip's arrangement sees
+/// no overlapping segments there). Appended to out.
+inline void merge_line_pieces(double x, std::vector<line_piece>& pieces, std::vector<x_curve>& out) {
+    if (pieces.empty()) return;
+    using point2 = base_traits::Point_2;
+    std::vector<point2> ends;
+    for (const auto& p : pieces) ends.push_back(p.lo), ends.push_back(p.hi);
+    auto less = [](const point2& a, const point2& b) { return CGAL::compare(a.y(), b.y()) == CGAL::SMALLER; };
+    auto same = [](const point2& a, const point2& b) { return CGAL::compare(a.y(), b.y()) == CGAL::EQUAL; };
+    std::sort(ends.begin(), ends.end(), less);
+    ends.erase(std::unique(ends.begin(), ends.end(), same), ends.end());
+    std::vector<owners> cover(ends.size() - 1);
+    for (const auto& p : pieces) {
+        const std::size_t a = static_cast<std::size_t>(std::lower_bound(ends.begin(), ends.end(), p.lo, less) - ends.begin());
+        const std::size_t b = static_cast<std::size_t>(std::lower_bound(ends.begin(), ends.end(), p.hi, less) - ends.begin());
+        for (std::size_t k = a; k < b; ++k) cover[k].push_back(p.owner);
+    }
+    const kernel::Line_2 line(kernel::Point_2(x, 0), kernel::Point_2(x, 1));
+    for (std::size_t k = 0; k + 1 < ends.size(); ++k)
+        if (!cover[k].empty()) out.emplace_back(base_traits::X_monotone_curve_2(line, ends[k], ends[k + 1]), std::move(cover[k]));
+    pieces.clear();
+}
+
+/// Cuts a closed region boundary (curves owned by `id`) at the vertical lines
+/// x = cuts[i] (sorted): the boundary of region ∩ strip s, where strip s lies
+/// between cuts[s - 1] and cuts[s], goes to strips[s] (its pieces off the
+/// lines) and to left[s] / right[s] (its pieces on the strip's left and right
+/// line). Exact: the lines are inserted into the region's own arrangement, and
+/// every piece is placed by exact comparisons of its end points with the cuts.
+inline void split_region(const std::vector<x_curve>& region, const std::vector<double>& cuts, int id,
+                         std::vector<std::vector<x_curve>>& strips, std::vector<std::vector<line_piece>>& left,
+                         std::vector<std::vector<line_piece>>& right) {
+    if (region.empty()) return;
+    curve_bounds b;
+    for (const auto& cv : region) b.add(cv);
+    // A margin well above rounding: a line that only nearly touches the region is inserted too.
+    const double margin = 1e-6 * (1 + std::abs(b.x0) + std::abs(b.x1));
+    b.x0 -= margin, b.x1 += margin;
+    using coord = base_traits::Point_2::CoordNT;
+    const std::size_t first = static_cast<std::size_t>(std::lower_bound(cuts.begin(), cuts.end(), b.x0) - cuts.begin());
+    const std::size_t last = static_cast<std::size_t>(std::upper_bound(cuts.begin(), cuts.end(), b.x1) - cuts.begin());
+    if (first == last) { // no line crosses the region: it lies in one strip
+        auto& out = strips[first];
+        for (const auto& cv : region) out.emplace_back(cv, owners{id});
+        return;
+    }
+    arrangement arr;
+    std::vector<x_curve> curves;
+    for (const auto& cv : region) curves.emplace_back(cv, owners{0});
+    for (std::size_t i = first; i < last; ++i)
+        curves.emplace_back(base_traits::X_monotone_curve_2(kernel::Point_2(cuts[i], b.y0 - 1), kernel::Point_2(cuts[i], b.y1 + 1)),
+                            owners{});
+    CGAL::insert(arr, curves.begin(), curves.end());
+    // Strip of an edge that crosses no line: the number of lines left of its right end.
+    auto strip_of = [&](const x_curve& cv) {
+        std::size_t s = first;
+        while (s < last && CGAL::compare(coord(kernel::FT(cuts[s])), cv.right().x()) == CGAL::SMALLER) ++s;
+        return s;
+    };
+    auto on_line = [&](const x_curve& cv, std::size_t& line) {
+        if (!cv.is_linear() || !cv.is_vertical()) return false;
+        for (line = first; line < last; ++line)
+            if (CGAL::compare(coord(kernel::FT(cuts[line])), cv.left().x()) == CGAL::EQUAL) return true;
+        return false;
+    };
+    // Face data: 0 outside the region, else 1 + its strip.
+    walk_faces(arr, 1, [](arrangement::Face_handle f, const bitset& in, std::size_t) { f->set_data(in.test(0) ? 1 : 0); });
+    for (auto f = arr.faces_begin(); f != arr.faces_end(); ++f) {
+        if (f->data() == 0 || f->is_unbounded()) continue;
+        auto h = f->outer_ccb(), start = h;
+        std::size_t line = 0;
+        while (on_line(h->curve(), line) && ++h != start) {}
+        f->set_data(1 + static_cast<int>(strip_of(h->curve())));
+    }
+    for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
+        const int a = e->face()->data(), c = e->twin()->face()->data();
+        if (a == 0 && c == 0) continue;
+        std::size_t line = 0;
+        if (on_line(e->curve(), line)) { // strip `line` lies left of it, strip line + 1 right
+            const line_piece piece{e->curve().left(), e->curve().right(), id};
+            if ((a == static_cast<int>(line) + 1) != (c == static_cast<int>(line) + 1)) right[line].push_back(piece);
+            if ((a == static_cast<int>(line) + 2) != (c == static_cast<int>(line) + 2)) left[line + 1].push_back(piece);
+        } else {
+            const std::size_t s = strip_of(e->curve());
+            if ((a == static_cast<int>(s) + 1) != (c == static_cast<int>(s) + 1)) strips[s].emplace_back(e->curve(), owners{id});
+        }
+    }
 }
 
 /// Signed area enclosed by the halfedges of a boundary cycle (Green's
