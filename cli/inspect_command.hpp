@@ -175,6 +175,7 @@ inline int inspect_command(int argc, char** argv, const std::atomic<bool>& stop)
         j["registrability_edges"] = g.registrability.size();
         j["floor_faces"] = g.floor_faces.size();
         j["floor_arrangement_faces"] = g.floor_arrangement_faces;
+        j["floor_strips"] = g.floor_strips;
         j["routing_corners"] = g.routes.corners.size();
         j["unreachable_pairs"] = opt.routes ? nlohmann::json(unreachable) : nlohmann::json(nullptr);
         j["area"] = geometry::area(g.region);
@@ -198,8 +199,8 @@ inline int inspect_command(int argc, char** argv, const std::atomic<bool>& stop)
                     g.uncoverable.size() + g.dropped_walls.size());
         std::printf("registrability %zu edges among %zu pairs within 2 max_range\n", g.registrability.size(), g.overlaps.size());
         if (g.parameters.observe_floor)
-            std::printf("floor faces    %zu needed (of %zu faces of the arrangement seen by some candidate)\n",
-                        g.floor_faces.size(), g.floor_arrangement_faces);
+            std::printf("floor faces    %zu rows (of %zu faces seen by some candidate, in %zu strips), %.2f s\n",
+                        g.floor_faces.size(), g.floor_arrangement_faces, g.floor_strips, g.seconds.floor);
         if (opt.routes) std::printf("routing        %zu corner nodes, %zu unreachable ordered pairs\n", g.routes.corners.size(), unreachable);
         std::printf("time           %.2f s (visibility %.2f, segments %.2f, overlaps %.2f, routing %.2f)\n", g.seconds.total,
                     g.seconds.visibility, g.seconds.segments, g.seconds.overlaps, g.seconds.routing);

@@ -188,7 +188,10 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
         std::printf("method         %s (formulation %s)\n", p.method.c_str(), formulation.c_str());
         std::printf("status         %s\n", std::string(to_string(p.status)).c_str());
         if (infeasible) {
-            std::printf("reason         %s\n", summary.value("reason", std::string()).c_str());
+            const std::string reason = summary.value("reason", std::string());
+            std::printf("reason         %s\n", reason.c_str());
+            const auto why = io::diagnose_infeasible(g);
+            if (why.explained && why.reason != reason) std::printf("why            %s\n", why.reason.c_str());
             const auto& fo = summary["feasible_overlaps"];
             if (fo.is_object())
                 std::printf("feasible at    min_wall_overlap %.3f m, min_floor_overlap %.3f m^2\n",

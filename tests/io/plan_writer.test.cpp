@@ -277,6 +277,30 @@ TEST_CASE("plan GeoJSON: an infeasible plan has no standpoints, a reason, a conf
     CHECK(j3["summary"]["feasible_overlaps"].is_null());
 }
 
+TEST_CASE("plan diagnosis: floor faces only an isolated candidate sees") {
+    auto g = tiny_geometry();
+    g.fixed.clear();
+    g.segments[1].observers = {0, 1}; // the walls alone: component {0, 1} covers them
+    g.registrability = {{0, 1, 1.0, 30, 30}};
+    geo::floor_face both, lone;
+    both.representative = {5, 2}, both.area = 40, both.observers = {0, 1, 2};
+    lone.representative = {5, 8}, lone.area = 2.5, lone.observers = {2};
+    g.floor_faces = {both, lone};
+    const auto d = scanplan::io::diagnose_infeasible(g);
+    CHECK(d.explained);
+    CHECK(d.conflict_segments.empty());
+    REQUIRE(d.conflict_floor_faces == std::vector<int>{1});
+    CHECK(d.conflict_floor_area == doctest::Approx(2.5));
+    REQUIRE(d.components.size() == 2);
+    CHECK(d.components[0].floor_area == doctest::Approx(40));
+    CHECK(d.components[1].floor_area == doctest::Approx(42.5));
+    CHECK(d.reason.find("2.50 m^2 of floor in 1 faces") != std::string::npos);
+    CHECK(d.reason.find("x 5.00, y 8.00") != std::string::npos);
+    // Without the lone face one component covers everything: not an explanation.
+    g.floor_faces = {both};
+    CHECK_FALSE(scanplan::io::diagnose_infeasible(g).explained);
+}
+
 TEST_CASE("plan diagnosis: one component covering R is not an explanation") {
     const auto d = io::diagnose_infeasible(tiny_geometry());
     CHECK_FALSE(d.explained);

@@ -84,7 +84,7 @@ scene_geometry compute_scene_geometry(const scene_description& scene, const geom
         t = clock::now();
         floor_face_stats stats;
         g.floor_faces = compute_floor_faces(g.walls, g.candidates, par, opt.tol, {opt.threads, opt.stop}, &stats);
-        g.floor_arrangement_faces = stats.seen_faces;
+        g.floor_arrangement_faces = stats.seen_faces, g.floor_strips = stats.strips;
         g.seconds.floor = since(t);
     }
     if (stopped()) return g;

@@ -101,7 +101,8 @@ struct scene_geometry {
     std::vector<pair_overlap> overlaps;    ///< every pair within 2 * max_range with a non-zero overlap
     std::vector<registrability_edge> registrability;
     std::vector<floor_face> floor_faces;   ///< only with observe_floor: the faces whose rows are not implied
-    std::size_t floor_arrangement_faces = 0; ///< only with observe_floor: every seen face of the arrangement
+    std::size_t floor_arrangement_faces = 0; ///< only with observe_floor: every seen face (piece) of the strips' arrangements
+    std::size_t floor_strips = 0;          ///< only with observe_floor: vertical strips the arrangement was cut into
     geodesic_routes routes;
     stage_seconds seconds;
     std::vector<std::string> warnings;

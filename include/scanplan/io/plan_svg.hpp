@@ -129,6 +129,14 @@ inline void write_plan_svg(std::ostream& os, const scan::plan& p, const geometry
         os << "<g id=\"conflict\" stroke=\"#ff8c00\" stroke-width=\"4\" stroke-dasharray=\"8 4\" stroke-linecap=\"round\">";
         for (int k : d.conflict_segments) os << line(g.segments[k].a, g.segments[k].b, "");
         os << "</g>\n";
+        if (!d.conflict_floor_faces.empty()) { // floor faces it misses: one marker each
+            os << "<g id=\"conflict-floor\" fill=\"#ff8c00\" fill-opacity=\"0.8\">";
+            for (int k : d.conflict_floor_faces) {
+                const geometry::point q = g.floor_faces[k].representative;
+                os << "<circle cx=\"" << X(q.x) << "\" cy=\"" << Y(q.y) << "\" r=\"3\"/>";
+            }
+            os << "</g>\n";
+        }
     } else {
         if (!p.standpoints.empty()) {
             std::string pts;

@@ -61,10 +61,13 @@ struct infeasibility_diagnosis {
     struct component {
         std::vector<int> candidates; ///< sorted candidate ids
         double wall_length = 0;      ///< length of coverable wall some member observes [m]
+        double floor_area = 0;       ///< with observe_floor: area of the floor faces some member sees [m^2]
     };
     std::vector<component> components;  ///< by wall_length, largest first
     std::vector<int> conflict_segments; ///< indices into geometry.segments the best component misses
     double conflict_length = 0;
+    std::vector<int> conflict_floor_faces; ///< indices into geometry.floor_faces the best component misses
+    double conflict_floor_area = 0;
     bool explained = false;             ///< no component covers R (and holds every fixed point)
     bool has_feasible_overlaps = false;
     double feasible_min_wall_overlap = 0, feasible_min_floor_overlap = 0;
@@ -144,14 +147,29 @@ inline infeasibility_diagnosis diagnose_infeasible(const geometry::scene_geometr
         comps.erase(std::unique(comps.begin(), comps.end()), comps.end());
         for (int c : comps) seen_by[c].push_back(static_cast<int>(s)), d.components[c].wall_length += g.segments[s].length;
     }
+    std::vector<std::vector<int>> sees_floor(d.components.size()); // per component: floor faces seen
+    for (std::size_t f = 0; f < g.floor_faces.size(); ++f) {
+        std::vector<int> comps;
+        for (int o : g.floor_faces[f].observers) comps.push_back(index[uf.find(o)]);
+        std::sort(comps.begin(), comps.end());
+        comps.erase(std::unique(comps.begin(), comps.end()), comps.end());
+        for (int c : comps) sees_floor[c].push_back(static_cast<int>(f)), d.components[c].floor_area += g.floor_faces[f].area;
+    }
     std::vector<int> order(d.components.size());
     std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return d.components[a].wall_length > d.components[b].wall_length; });
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+        const auto &x = d.components[a], &y = d.components[b];
+        return x.wall_length != y.wall_length ? x.wall_length > y.wall_length : x.floor_area > y.floor_area;
+    });
     if (!order.empty()) {
         std::vector<char> covered(g.segments.size(), 0);
         for (int s : seen_by[order.front()]) covered[s] = 1;
         for (std::size_t s = 0; s < g.segments.size(); ++s)
             if (!covered[s]) d.conflict_segments.push_back(static_cast<int>(s)), d.conflict_length += g.segments[s].length;
+        std::vector<char> seen(g.floor_faces.size(), 0);
+        for (int f : sees_floor[order.front()]) seen[f] = 1;
+        for (std::size_t f = 0; f < g.floor_faces.size(); ++f)
+            if (!seen[f]) d.conflict_floor_faces.push_back(static_cast<int>(f)), d.conflict_floor_area += g.floor_faces[f].area;
     }
     std::vector<infeasibility_diagnosis::component> sorted;
     for (int c : order) sorted.push_back(std::move(d.components[c]));
@@ -159,15 +177,25 @@ inline infeasibility_diagnosis diagnose_infeasible(const geometry::scene_geometr
 
     d.explained = !detail::one_component_covers(g, edges);
     if (!d.explained) {
-        d.reason = "one registrability component covers every coverable wall; the plan is infeasible for another reason "
-                   "(redundancy, fixed standpoints or travel)";
+        d.reason = detail::cat({"one registrability component covers every coverable wall",
+                                g.floor_faces.empty() ? "" : " and floor face",
+                                "; the plan is infeasible for another reason (redundancy, fixed standpoints or travel)"});
         return d;
     }
-    char metres[32];
+    char metres[32], floor[96] = "";
     std::snprintf(metres, sizeof metres, "%.2f", d.conflict_length);
-    d.reason = detail::cat({"no registrability component of the ", std::to_string(n),
-                            " candidates observes every wall (and holds every fixed standpoint): the best of ",
-                            std::to_string(d.components.size()), " components misses ", metres, " m of wall"});
+    if (!d.conflict_floor_faces.empty()) {
+        const auto& largest = *std::max_element(d.conflict_floor_faces.begin(), d.conflict_floor_faces.end(), [&](int a, int b) {
+            return g.floor_faces[a].area < g.floor_faces[b].area;
+        });
+        const geometry::point at = g.floor_faces[largest].representative;
+        std::snprintf(floor, sizeof floor, " and %.2f m^2 of floor in %zu faces (the largest around x %.2f, y %.2f, local frame)",
+                      d.conflict_floor_area, d.conflict_floor_faces.size(), at.x, at.y);
+    }
+    d.reason = detail::cat({"no registrability component of the ", std::to_string(n), " candidates observes every wall",
+                            g.floor_faces.empty() ? "" : " and floor face",
+                            " (and holds every fixed standpoint): the best of ", std::to_string(d.components.size()),
+                            " components misses ", metres, " m of wall", floor});
 
     // Largest thresholds t * (L_min, A_min), t in [0, 1), at which one component covers R:
     // the pair p, q is registrable at t when t <= t_pq = min(L_pq / L_min, A_pq / A_min).

@@ -106,9 +106,9 @@ inline plan solve_two_step(const geometry::scene_geometry& g, const plan_options
     if (!l1.has_solution) {
         out.status = l1.status;
         if (l1.status == termination::infeasible)
-            out.reason = "no set of candidates covers every coverable wall with a connected" +
-                         std::string(opt.redundancy == 2 ? ", after-pruning-2-edge-connected" : "") +
-                         " registration network";
+            out.reason = std::string("no set of candidates covers every coverable wall") +
+                         (g.floor_faces.empty() ? "" : " and floor face") + " with a connected" +
+                         (opt.redundancy == 2 ? ", after-pruning-2-edge-connected" : "") + " registration network";
         out.time_s = clock.elapsed_s();
         return out;
     }
