@@ -29,8 +29,9 @@ struct floor_face_options {
     const std::atomic<bool>* stop = nullptr; ///< checked between candidates and between strips
     /// Region curves per vertical strip (at least one strip per thread). A
     /// strip's arrangement is built, walked and freed before the next, so
-    /// this bounds the memory: CGAL needs about 3 KB per face. 500 keeps
-    /// every shipped scene under 250 MB (measured, bench/geometry --observe-floor).
+    /// this bounds the memory: CGAL needs about 3 KB per face. With 500 the
+    /// shipped scenes of up to 660 candidates peak under 250 MB, delft_oldtown
+    /// at 0.7 GB and mlstruct_848 at 1.1 GB (bench/geometry --observe-floor).
     std::size_t strip_curves = 500;
 };
 

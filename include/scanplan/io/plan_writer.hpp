@@ -139,22 +139,21 @@ inline infeasibility_diagnosis diagnose_infeasible(const geometry::scene_geometr
         if (index[r] < 0) index[r] = static_cast<int>(d.components.size()), d.components.emplace_back();
         d.components[index[r]].candidates.push_back(static_cast<int>(c));
     }
+    auto components_of = [&](const std::vector<int>& observers) { // sorted, each once
+        std::vector<int> comps;
+        for (int o : observers) comps.push_back(index[uf.find(o)]);
+        std::sort(comps.begin(), comps.end());
+        comps.erase(std::unique(comps.begin(), comps.end()), comps.end());
+        return comps;
+    };
     std::vector<std::vector<int>> seen_by(d.components.size()); // per component: segments observed
-    for (std::size_t s = 0; s < g.segments.size(); ++s) {
-        std::vector<int> comps;
-        for (int o : g.segments[s].observers) comps.push_back(index[uf.find(o)]);
-        std::sort(comps.begin(), comps.end());
-        comps.erase(std::unique(comps.begin(), comps.end()), comps.end());
-        for (int c : comps) seen_by[c].push_back(static_cast<int>(s)), d.components[c].wall_length += g.segments[s].length;
-    }
+    for (std::size_t s = 0; s < g.segments.size(); ++s)
+        for (int c : components_of(g.segments[s].observers))
+            seen_by[c].push_back(static_cast<int>(s)), d.components[c].wall_length += g.segments[s].length;
     std::vector<std::vector<int>> sees_floor(d.components.size()); // per component: floor faces seen
-    for (std::size_t f = 0; f < g.floor_faces.size(); ++f) {
-        std::vector<int> comps;
-        for (int o : g.floor_faces[f].observers) comps.push_back(index[uf.find(o)]);
-        std::sort(comps.begin(), comps.end());
-        comps.erase(std::unique(comps.begin(), comps.end()), comps.end());
-        for (int c : comps) sees_floor[c].push_back(static_cast<int>(f)), d.components[c].floor_area += g.floor_faces[f].area;
-    }
+    for (std::size_t f = 0; f < g.floor_faces.size(); ++f)
+        for (int c : components_of(g.floor_faces[f].observers))
+            sees_floor[c].push_back(static_cast<int>(f)), d.components[c].floor_area += g.floor_faces[f].area;
     std::vector<int> order(d.components.size());
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) {

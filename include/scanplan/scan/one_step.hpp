@@ -64,7 +64,7 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
     std::vector<char> in_start(n, 0);
     for (int v : first.standpoints) in_start[v] = 1;
     np.banned.assign(n, 0);
-    if (!np.paper)
+    if (bounds)
         for (int v = 0; v < n; ++v)
             if (!in_start[v] && !np.fixed[v] && bounds->through_node(v) > ub) np.banned[v] = 1;
     std::vector<char> start_step(static_cast<std::size_t>(n) * n, 0);
@@ -79,11 +79,11 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
             const double c = g.routes(a, b);
             if (!(c < geometry::geodesic_routes::unreachable)) continue;
             ++pairs;
-            const bool kept = np.paper || start_step[static_cast<std::size_t>(a) * n + b] ||
+            const bool kept = !bounds || start_step[static_cast<std::size_t>(a) * n + b] ||
                               (!np.banned[a] && !np.banned[b] && bounds->through_step(a, b) <= ub);
             if (kept) tp.edges.push_back({a, b, c, 0.0, two_node_tour ? 2.0 : 1.0});
         }
-    if (!np.paper)
+    if (bounds)
         opt.log(log_level::info, "tour bounds: every route >= " + std::to_string(any_route) + " m; no route <= " +
                                      std::to_string(first.tour_length) + " m uses " +
                                      std::to_string(std::count(np.banned.begin(), np.banned.end(), 1)) + " of " +

@@ -19,7 +19,6 @@
 #include <cstdint>
 #include <limits>
 #include <numbers>
-#include <unordered_map>
 #include <vector>
 
 namespace scanplan::geometry::detail::floor_arrangement {
@@ -51,15 +50,6 @@ struct bitset {
     explicit bitset(std::size_t n = 0) : words((n + 63) / 64, 0) {}
     void flip(int i) { words[static_cast<std::size_t>(i) >> 6] ^= std::uint64_t{1} << (i & 63); }
     bool test(int i) const { return (words[static_cast<std::size_t>(i) >> 6] >> (i & 63)) & 1u; }
-    bool none() const {
-        return std::all_of(words.begin(), words.end(), [](std::uint64_t w) { return w == 0; });
-    }
-    /// Is every bit of this one also set in o?
-    bool subset_of(const bitset& o) const {
-        for (std::size_t k = 0; k < words.size(); ++k)
-            if (words[k] & ~o.words[k]) return false;
-        return true;
-    }
     bool operator==(const bitset& o) const { return words == o.words; }
 };
 
@@ -139,6 +129,28 @@ void walk_faces(arrangement& arr, std::size_t owner_count, const Visit& visit) {
 
 inline point approx(const base_traits::Point_2& p) { return {CGAL::to_double(p.x()), CGAL::to_double(p.y())}; }
 
+/// The supporting circle of an arc, in doubles.
+struct approx_circle {
+    point centre;
+    double r2 = 0, r = 0;
+};
+inline approx_circle circle_of(const x_curve& cv) {
+    const auto c = cv.supporting_circle();
+    const double r2 = CGAL::to_double(c.squared_radius());
+    return {{CGAL::to_double(c.center().x()), CGAL::to_double(c.center().y())}, r2, std::sqrt(r2)};
+}
+
+/// Does an x-monotone arc run over the top half of its circle?
+inline bool is_upper(const x_curve& cv) { return cv.is_directed_right() == (cv.orientation() == CGAL::CLOCKWISE); }
+
+/// Calls fn(circulator) for each boundary cycle of a face: the outer one
+/// (bounded faces), then each hole's.
+template <class Face, class Fn>
+void for_each_cycle(Face f, const Fn& fn) {
+    if (!f->is_unbounded()) fn(f->outer_ccb());
+    for (auto hole = f->inner_ccbs_begin(); hole != f->inner_ccbs_end(); ++hole) fn(*hole);
+}
+
 /// The boundary of {x in vis : dmin <= |x - c| <= dmax} (vis read even-odd)
 /// as x-monotone curves owned by `id`. vis has exact vertices, so edges along
 /// a wall are collinear with it in every candidate's region.
@@ -146,10 +158,7 @@ inline void region_boundary(const CGAL::Polygon_2<input_kernel>& vis, point cent
                             std::vector<x_curve>& out) {
     enum : int { inside_ring = 0, inside_outer = 1, inside_inner = 2 };
     std::vector<curve> curves;
-    auto cv = [](const input_kernel::Point_2& p) {
-        if constexpr (std::is_same_v<kernel, input_kernel>) return p;
-        else return kernel::Point_2(CGAL::exact(p.x()), CGAL::exact(p.y()));
-    };
+    auto cv = [](const input_kernel::Point_2& p) { return kernel::Point_2(CGAL::exact(p.x()), CGAL::exact(p.y())); };
     const kernel::Point_2 c(centre.x, centre.y);
     for (auto e = vis.edges_begin(); e != vis.edges_end(); ++e)
         if (!e->is_degenerate()) curves.emplace_back(base_traits::Curve_2(kernel::Segment_2(cv(e->source()), cv(e->target()))), owners{inside_ring});
@@ -174,9 +183,8 @@ struct curve_bounds {
             x0 = std::min(x0, a.x), x1 = std::max(x1, a.x), y0 = std::min(y0, a.y), y1 = std::max(y1, a.y);
         }
         if (cv.is_circular()) { // the arc's top or bottom may lie between its ends
-            const auto circle = cv.supporting_circle();
-            const double oy = CGAL::to_double(circle.center().y()), r = std::sqrt(CGAL::to_double(circle.squared_radius()));
-            y0 = std::min(y0, oy - r), y1 = std::max(y1, oy + r);
+            const approx_circle c = circle_of(cv);
+            y0 = std::min(y0, c.centre.y - c.r), y1 = std::max(y1, c.centre.y + c.r);
         }
     }
 };
@@ -266,14 +274,15 @@ inline void split_region(const std::vector<x_curve>& region, const std::vector<d
     for (auto e = arr.edges_begin(); e != arr.edges_end(); ++e) {
         const int a = e->face()->data(), c = e->twin()->face()->data();
         if (a == 0 && c == 0) continue;
+        // Does the edge bound region ∩ strip s (exactly one side in both)?
+        auto bounds = [&](std::size_t s) { return (a == static_cast<int>(s) + 1) != (c == static_cast<int>(s) + 1); };
         std::size_t line = 0;
         if (on_line(e->curve(), line)) { // strip `line` lies left of it, strip line + 1 right
             const line_piece piece{e->curve().left(), e->curve().right(), id};
-            if ((a == static_cast<int>(line) + 1) != (c == static_cast<int>(line) + 1)) right[line].push_back(piece);
-            if ((a == static_cast<int>(line) + 2) != (c == static_cast<int>(line) + 2)) left[line + 1].push_back(piece);
-        } else {
-            const std::size_t s = strip_of(e->curve());
-            if ((a == static_cast<int>(s) + 1) != (c == static_cast<int>(s) + 1)) strips[s].emplace_back(e->curve(), owners{id});
+            if (bounds(line)) right[line].push_back(piece);
+            if (bounds(line + 1)) left[line + 1].push_back(piece);
+        } else if (const std::size_t s = strip_of(e->curve()); bounds(s)) {
+            strips[s].emplace_back(e->curve(), owners{id});
         }
     }
 }
@@ -291,9 +300,9 @@ double cycle_area(Circulator first, double& ylo, double& yhi) {
         if (cv.is_linear()) {
             twice += a.x * b.y - b.x * a.y;
         } else {
-            const auto circle = cv.supporting_circle();
-            const point o{CGAL::to_double(circle.center().x()), CGAL::to_double(circle.center().y())};
-            const double r2 = CGAL::to_double(circle.squared_radius()), r = std::sqrt(r2);
+            const approx_circle c = circle_of(cv);
+            const point o = c.centre;
+            const double r2 = c.r2;
             // Does the halfedge run the way the curve is oriented?
             const bool along = (h->direction() == CGAL::ARR_LEFT_TO_RIGHT) == cv.is_directed_right();
             const bool ccw = (cv.orientation() == CGAL::COUNTERCLOCKWISE) == along;
@@ -303,10 +312,9 @@ double cycle_area(Circulator first, double& ylo, double& yhi) {
             if (ccw && phi < 0) phi += 2 * std::numbers::pi;
             if (!ccw && phi > 0) phi -= 2 * std::numbers::pi;
             twice += o.x * (b.y - a.y) - o.y * (b.x - a.x) + r2 * phi;
-            // An x-monotone arc can bulge past its end points in y.
-            const bool upper = cv.is_directed_right() == (cv.orientation() == CGAL::CLOCKWISE);
-            if (upper) yhi = std::max(yhi, std::min(o.y + r, std::max(a.y, b.y) + r));
-            else ylo = std::min(ylo, std::max(o.y - r, std::min(a.y, b.y) - r));
+            // An x-monotone arc can bulge past its end points in y, up to its circle's top or bottom.
+            if (is_upper(cv)) yhi = std::max(yhi, o.y + c.r);
+            else ylo = std::min(ylo, o.y - c.r);
         }
     } while (++h != first);
     return twice / 2;
@@ -322,14 +330,11 @@ void cycle_crossings(Circulator first, double yc, std::vector<double>& xs) {
         if (cv.is_linear()) {
             if ((a.y <= yc) != (b.y <= yc)) xs.push_back(a.x + (yc - a.y) * (b.x - a.x) / (b.y - a.y));
         } else {
-            const auto circle = cv.supporting_circle();
-            const double ox = CGAL::to_double(circle.center().x()), oy = CGAL::to_double(circle.center().y());
-            const double r2 = CGAL::to_double(circle.squared_radius()), dy = yc - oy;
-            if (dy * dy >= r2) continue;
-            const bool upper = cv.is_directed_right() == (cv.orientation() == CGAL::CLOCKWISE);
-            if ((dy > 0) != upper) continue;
-            const double hw = std::sqrt(r2 - dy * dy), lo = std::min(a.x, b.x), hi = std::max(a.x, b.x);
-            for (double x : {ox - hw, ox + hw})
+            const approx_circle c = circle_of(cv);
+            const double dy = yc - c.centre.y;
+            if (dy * dy >= c.r2 || (dy > 0) != is_upper(cv)) continue;
+            const double hw = std::sqrt(c.r2 - dy * dy), lo = std::min(a.x, b.x), hi = std::max(a.x, b.x);
+            for (double x : {c.centre.x - hw, c.centre.x + hw})
                 if (x > lo && x < hi) xs.push_back(x);
         }
     } while (++h != first);
@@ -350,9 +355,8 @@ void cycle_critical_y(Circulator first, std::vector<double>& ys) {
     do {
         ys.push_back(CGAL::to_double(h->source()->point().y()));
         if (h->curve().is_circular()) {
-            const auto circle = h->curve().supporting_circle();
-            const double oy = CGAL::to_double(circle.center().y()), r = std::sqrt(CGAL::to_double(circle.squared_radius()));
-            ys.push_back(oy - r), ys.push_back(oy + r);
+            const approx_circle c = circle_of(h->curve());
+            ys.push_back(c.centre.y - c.r), ys.push_back(c.centre.y + c.r);
         }
     } while (++h != first);
 }
@@ -362,8 +366,7 @@ void cycle_critical_y(Circulator first, std::vector<double>& ys) {
 /// circle's top on them). In doubles: off for faces thinner than rounding.
 inline point interior_point(arrangement::Face_const_handle f, double ylo, double yhi) {
     std::vector<double> ys, xs;
-    cycle_critical_y(f->outer_ccb(), ys);
-    for (auto hole = f->inner_ccbs_begin(); hole != f->inner_ccbs_end(); ++hole) cycle_critical_y(*hole, ys);
+    for_each_cycle(f, [&](auto cycle) { cycle_critical_y(cycle, ys); });
     ys.push_back(ylo), ys.push_back(yhi);
     std::sort(ys.begin(), ys.end());
     ys.erase(std::remove_if(ys.begin(), ys.end(), [&](double y) { return y < ylo || y > yhi; }), ys.end());
@@ -377,8 +380,7 @@ inline point interior_point(arrangement::Face_const_handle f, double ylo, double
     double width = -1;
     for (const auto& [gap, yc] : gaps) {
         xs.clear();
-        cycle_crossings(f->outer_ccb(), yc, xs);
-        for (auto hole = f->inner_ccbs_begin(); hole != f->inner_ccbs_end(); ++hole) cycle_crossings(*hole, yc, xs);
+        for_each_cycle(f, [&](auto cycle) { cycle_crossings(cycle, yc, xs); });
         std::sort(xs.begin(), xs.end());
         for (std::size_t k = 0; k + 1 < xs.size(); k += 2) {
             // Score by the smaller of chord width and gap height: a point far from every boundary.
@@ -425,20 +427,17 @@ inline std::vector<face> needed_faces(std::vector<x_curve>& curves, std::size_t 
         if (f->is_unbounded() || count == 0) return;
         ++face_count;
         bool implied = false;
-        auto h = f->outer_ccb(), first = h;
-        do implied = implied_by(h, seen, count);
-        while (!implied && ++h != first);
-        for (auto hole = f->inner_ccbs_begin(); !implied && hole != f->inner_ccbs_end(); ++hole) {
-            auto g = *hole, gfirst = g;
-            do implied = implied_by(g, seen, count);
-            while (!implied && ++g != gfirst);
-        }
+        for_each_cycle(f, [&](auto cycle) {
+            auto h = cycle;
+            do implied = implied || implied_by(h, seen, count);
+            while (!implied && ++h != cycle);
+        });
         if (implied) return;
         double ylo = std::numeric_limits<double>::infinity(), yhi = -ylo;
-        double area = cycle_area(f->outer_ccb(), ylo, yhi);
+        double area = cycle_area(f->outer_ccb(), ylo, yhi); // its y-range is the face's (holes lie inside)
         for (auto hole = f->inner_ccbs_begin(); hole != f->inner_ccbs_end(); ++hole) {
-            double a = ylo, b = yhi;
-            area += cycle_area(*hole, a, b);
+            double lo = ylo, hi = yhi;
+            area += cycle_area(*hole, lo, hi);
         }
         out.push_back({seen, area, interior_point(f, ylo, yhi)});
     });
