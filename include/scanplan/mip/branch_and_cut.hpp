@@ -456,6 +456,12 @@ private:
                 added += add_cuts(sink, x_, false);
                 if (depth == 0 && opt_.gomory_cuts && added == 0) added += gomory_round();
                 ++rounds;
+                if (depth == 0 && opt_.log.enabled(log_level::detail)) {
+                    char buf[160];
+                    std::snprintf(buf, sizeof buf, "root round %3d: lp %.9g, %d cuts added, %d rows, %.2fs", rounds, sense_ * z,
+                                  added, lp_->num_rows(), clock_.elapsed_s());
+                    opt_.log(log_level::detail, buf);
+                }
                 if (z - last_z <= opt_.tailing_off_gain * std::max(1.0, std::abs(z)))
                     ++stall;
                 else

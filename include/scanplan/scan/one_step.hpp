@@ -12,6 +12,12 @@
 
 namespace scanplan::scan {
 
+/// The bound on every route is a TSP over this many coverage rows (and
+/// fixed standpoints), picked farthest-first, given at most this share of
+/// the time (detail::tour_bounds::group_tour).
+inline constexpr int group_tour_groups = 80;
+inline constexpr double group_tour_time_share = 0.05;
+
 /// Candidates beyond this put too many pairs in the LP for OneStep.
 inline constexpr int max_onestep_candidates = 700;
 
@@ -25,8 +31,8 @@ inline constexpr int max_onestep_candidates = 700;
 /// formulation only at integral ones). An open tour gets a depot at distance
 /// 0 from every candidate. The default formulation leaves out the
 /// candidates and pairs that no route as short as the start's can use
-/// (detail::tour_bounds) and reports that class's bound on every route when
-/// the search stops before the LP bound passes it. `start` (a plan of the
+/// (detail::tour_bounds) and reports its bound on every route (a TSP over
+/// coverage rows) when the search stops before the LP bound passes it. `start` (a plan of the
 /// same scene, e.g. TwoStep's or LocalSearch's) is the MIP start; without
 /// one TwoStep runs first, with half the time limit.
 inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options& opt, const plan* start = nullptr) {
@@ -60,7 +66,9 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
         bounds.emplace(n, [&](int a, int b) { return g.routes(a, b); }, std::move(groups), opt.closed_tour);
     }
     const double ub = first.tour_length + 1e-7 * std::max(1.0, first.tour_length);
-    const double any_route = bounds ? bounds->any_route() : 0.0;
+    limits group_lim = opt.lim;
+    group_lim.time_limit_s = std::max(0.0, group_tour_time_share * (opt.lim.time_limit_s - clock.elapsed_s()));
+    const double any_route = bounds ? bounds->group_tour(group_tour_groups, group_lim) : 0.0;
     std::vector<char> in_start(n, 0);
     for (int v : first.standpoints) in_start[v] = 1;
     np.banned.assign(n, 0);

@@ -2,7 +2,10 @@
 // pairs that no route as short as the incumbent can use are left out.
 #pragma once
 
+#include "../../graph/tsp.hpp"
+
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <functional>
 #include <limits>
@@ -65,6 +68,78 @@ public:
                 far = std::max(far, ab);
             }
         return closed_ ? 2.0 * far : far;
+    }
+
+    /// A lower bound on every route by a TSP over groups: a route meets the
+    /// groups in some order, and each of its legs between consecutive groups
+    /// is at least their set distance D(R1, R2) = min d(r1, r2) (geodesics
+    /// obey the triangle inequality), so the optimal TSP (closed) or
+    /// Hamiltonian path (open) over any subset of groups under D bounds every
+    /// route. The subset is the `max_groups` groups picked farthest-first; the
+    /// TSP's proven bound is used, so a time limit keeps the bound valid.
+    double group_tour(int max_groups, const limits& lim = {}) const {
+        const int g = static_cast<int>(groups_.size());
+        double best = any_route();
+        if (g < 3 || !std::isfinite(best)) return best; // (an unreachable group: no route at all)
+        std::vector<double> D(static_cast<std::size_t>(g) * g, 0.0);
+        for (int a = 0; a < g; ++a)
+            for (int b = a + 1; b < g; ++b) {
+                double ab = inf;
+                for (int r : groups_[a]) ab = std::min(ab, to_group_[static_cast<std::size_t>(b) * n_ + r]);
+                D[static_cast<std::size_t>(a) * g + b] = D[static_cast<std::size_t>(b) * g + a] = ab;
+            }
+        // Set distances obey no triangle inequality: a wide group is near groups
+        // far apart and lets the TSP shortcut through it. So the groups are
+        // picked among the compact ones (diameter up to a quantile; each of a
+        // few quantiles is tried), farthest-first: the farthest pair, then the
+        // group farthest from those chosen, while one is at a positive distance.
+        std::vector<double> diameter(g, 0.0);
+        for (int a = 0; a < g; ++a)
+            for (int r : groups_[a])
+                for (int q : groups_[a]) diameter[a] = std::max(diameter[a], d_[index(r, q)]);
+        std::vector<double> sorted = diameter;
+        std::sort(sorted.begin(), sorted.end());
+        const deadline clock(lim);
+        for (double quantile : {0.25, 0.5, 0.75, 1.0}) {
+            const double widest = sorted[std::min<std::size_t>(g - 1, static_cast<std::size_t>(quantile * (g - 1)))];
+            std::vector<int> pick;
+            int a0 = -1, b0 = -1;
+            for (int a = 0; a < g; ++a)
+                for (int b = a + 1; b < g; ++b)
+                    if (diameter[a] <= widest && diameter[b] <= widest &&
+                        (a0 < 0 || D[static_cast<std::size_t>(a) * g + b] > D[static_cast<std::size_t>(a0) * g + b0]))
+                        a0 = a, b0 = b;
+            if (a0 < 0) continue;
+            pick = {a0, b0};
+            std::vector<double> gap(g, inf);
+            std::vector<char> in(g, 0);
+            in[a0] = in[b0] = 1;
+            while (static_cast<int>(pick.size()) < max_groups) {
+                int far = -1;
+                for (int c = 0; c < g; ++c) {
+                    if (in[c] || diameter[c] > widest) continue;
+                    gap[c] = std::min({gap[c], D[static_cast<std::size_t>(c) * g + pick[pick.size() - 2]],
+                                       D[static_cast<std::size_t>(c) * g + pick.back()]});
+                    if (far < 0 || gap[c] > gap[far]) far = c;
+                }
+                if (far < 0 || !(gap[far] > 0.0)) break; // the rest meet a chosen group
+                in[far] = 1;
+                pick.push_back(far);
+            }
+            const int p = static_cast<int>(pick.size());
+            const int cities = p + (closed_ ? 0 : 1); // open: a depot at distance 0
+            if (cities < 3) continue;
+            auto dist = [&](int i, int j) {
+                return i >= p || j >= p ? 0.0 : D[static_cast<std::size_t>(pick[i]) * g + pick[j]];
+            };
+            graph::tsp_options o;
+            o.lim = lim;
+            o.lim.time_limit_s = std::max(0.0, lim.time_limit_s - clock.elapsed_s());
+            const graph::tsp_result r = graph::solve_tsp(cities, dist, o);
+            best = std::max(best, r.status == termination::optimal ? r.length : r.bound);
+            if (clock.time_up() || clock.stop_requested()) break;
+        }
+        return best;
     }
 
     /// A lower bound on every route through p.
