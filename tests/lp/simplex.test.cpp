@@ -7,8 +7,11 @@
 
 #include "../support/known_answers.hpp"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 using namespace scanplan;
 using lp::inf;
@@ -268,4 +271,54 @@ TEST_CASE("iteration and stop limits end a solve with a limit status") {
     opt2.lim.stop = &stop;
     lp::simplex_solver s2(p, opt2);
     CHECK(s2.solve() == termination::interrupted);
+}
+
+TEST_CASE("basis factor: singleton columns peeled off, solves checked against a dense LU") {
+    // Bases mixing logical-like columns (one nonzero, some in a shared row, so that
+    // only one of them can leave the bump) with denser ones; ftran and btran after
+    // a few eta updates must match Eigen's dense solves of the updated matrix.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> val(-2.0, 2.0);
+    int tested = 0;
+    for (int trial = 0; trial < 40; ++trial) {
+        const int m = 5 + trial % 30;
+        Eigen::MatrixXd B = Eigen::MatrixXd::Zero(m, m);
+        for (int k = 0; k < m; ++k) {
+            if (rng() % 2) {
+                const int row = rng() % 6 == 0 ? static_cast<int>(rng() % m) : k; // mostly a logical's own row
+                B(row, k) = (rng() % 2 ? -1.0 : 1.0) * (0.5 + std::abs(val(rng)));
+            } else {
+                for (int i = 0; i < m; ++i)
+                    if (rng() % 3 == 0) B(i, k) = val(rng);
+                B(k, k) += 3.0;
+            }
+        }
+        if (std::abs(B.determinant()) < 1e-6) continue; // singular draws say nothing here
+        ++tested;
+        scanplan::lp::detail::basis_factor f;
+        const Eigen::SparseMatrix<double> sb = B.sparseView();
+        REQUIRE(f.factorize(sb, 1e-6));
+        Eigen::MatrixXd current = B;
+        for (int update = 0; update < 3; ++update) {
+            Eigen::VectorXd a(m);
+            for (int i = 0; i < m; ++i) a[i] = val(rng);
+            Eigen::VectorXd alpha = a;
+            f.ftran(alpha);
+            CHECK((current * alpha - a).lpNorm<Eigen::Infinity>() < 1e-8);
+            int r = 0;
+            for (int i = 1; i < m; ++i)
+                if (std::abs(alpha[i]) > std::abs(alpha[r])) r = i;
+            f.update(r, alpha, 1e-14);
+            current.col(r) = a;
+            Eigen::VectorXd rhs(m);
+            for (int i = 0; i < m; ++i) rhs[i] = val(rng);
+            Eigen::VectorXd x = rhs, y = rhs;
+            f.ftran(x);
+            f.btran(y);
+            CAPTURE(trial);
+            CHECK((current * x - rhs).lpNorm<Eigen::Infinity>() < 1e-7);
+            CHECK((current.transpose() * y - rhs).lpNorm<Eigen::Infinity>() < 1e-7);
+        }
+    }
+    CHECK(tested >= 15);
 }

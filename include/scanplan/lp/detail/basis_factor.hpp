@@ -1,5 +1,5 @@
-// LU factorization of a simplex basis (Eigen's sparse LU, COLAMD ordering)
-// with product-form eta updates between refactorizations.
+// LU factorization of a simplex basis: column singletons (logicals, mostly)
+// peeled off, Eigen's sparse LU (COLAMD) on the rest, product-form eta updates.
 #pragma once
 
 #include <Eigen/Dense>
@@ -14,8 +14,10 @@
 
 namespace scanplan::lp::detail {
 
-/// B = L U (from Eigen::SparseLU) times a product of eta matrices, one per
-/// basis change since the last factorization: B_k^{-1} = E_k ... E_1 B_0^{-1}.
+/// B_0 with its column singletons S (distinct rows R_S, e.g. the logicals)
+/// permuted last is [B11 0; B21 D], D diagonal, so only the bump B11 (rows
+/// outside R_S, the other columns) goes to Eigen::SparseLU; B_k^{-1} = E_k
+/// ... E_1 B_0^{-1} with one eta matrix per basis change since then.
 class basis_factor {
 public:
     using sparse = Eigen::SparseMatrix<double>;
@@ -31,19 +33,61 @@ public:
             ok_ = true;
             return true;
         }
-        lu_.analyzePattern(b);
-        lu_.factorize(b);
-        if (lu_.info() != Eigen::Success) return false;
+        // Column singletons with distinct rows leave the bump.
+        singleton_row_.assign(m_, -1);
+        singleton_value_.assign(m_, 0.0);
+        std::vector<char> row_taken(m_, 0);
+        for (int k = 0; k < m_; ++k) {
+            int count = 0, row = -1;
+            double value = 0.0;
+            for (sparse::InnerIterator it(b, k); it; ++it)
+                if (it.value() != 0.0) ++count, row = static_cast<int>(it.row()), value = it.value();
+            if (count == 1 && !row_taken[row]) {
+                row_taken[row] = 1;
+                singleton_row_[k] = row;
+                singleton_value_[k] = value;
+            }
+        }
+        bump_col_.clear();
+        bump_row_.clear();
+        local_row_.assign(m_, -1);
+        singleton_pos_.clear();
+        for (int k = 0; k < m_; ++k)
+            (singleton_row_[k] < 0 ? bump_col_ : singleton_pos_).push_back(k);
+        for (int i = 0; i < m_; ++i)
+            if (!row_taken[i]) local_row_[i] = static_cast<int>(bump_row_.size()), bump_row_.push_back(i);
+        if (bump_col_.size() != bump_row_.size()) return false; // an empty column: singular
+        const int nb = static_cast<int>(bump_col_.size());
+        std::vector<Eigen::Triplet<double>> t11;
+        b21_.assign(m_, {});
+        for (int c = 0; c < nb; ++c)
+            for (sparse::InnerIterator it(b, bump_col_[c]); it; ++it) {
+                const int i = static_cast<int>(it.row());
+                if (it.value() == 0.0) continue;
+                if (local_row_[i] >= 0)
+                    t11.emplace_back(local_row_[i], c, it.value());
+                else
+                    b21_[i].emplace_back(c, it.value());
+            }
+        if (nb > 0) {
+            sparse b11(nb, nb);
+            b11.setFromTriplets(t11.begin(), t11.end());
+            b11.makeCompressed();
+            lu_.analyzePattern(b11);
+            lu_.factorize(b11);
+            if (lu_.info() != Eigen::Success) return false;
+        }
         // Residual check: B v = w must give back v for a fixed pseudo-random v.
         std::mt19937 rng(12345u);
         std::uniform_real_distribution<double> u(0.5, 1.5);
         Eigen::VectorXd v(m_);
         for (int i = 0; i < m_; ++i) v[i] = u(rng);
-        Eigen::VectorXd w = b * v;
-        Eigen::VectorXd back = lu_.solve(w);
-        if (lu_.info() != Eigen::Success || !back.allFinite()) return false;
-        if ((back - v).lpNorm<Eigen::Infinity>() > accuracy) return false;
+        Eigen::VectorXd back = b * v;
         ok_ = true;
+        if (!solve_b0(back) || !back.allFinite() || (back - v).lpNorm<Eigen::Infinity>() > accuracy) {
+            ok_ = false;
+            return false;
+        }
         return true;
     }
 
@@ -55,7 +99,7 @@ public:
     /// Solves B x = rhs in place.
     void ftran(Eigen::VectorXd& x) const {
         if (m_ == 0) return;
-        x = lu_.solve(x).eval();
+        solve_b0(x);
         for (const eta& e : etas_) {
             const double xr = x[e.row] / e.pivot;
             x[e.row] = xr;
@@ -73,7 +117,7 @@ public:
             for (std::size_t k = 0; k < e.index.size(); ++k) s -= e.value[k] * y[e.index[k]];
             y[e.row] = s / e.pivot;
         }
-        y = lu_.transpose().solve(y).eval();
+        solve_b0_transposed(y);
     }
 
     /// Records the basis change at position `row` whose entering column has
@@ -110,6 +154,57 @@ public:
     }
 
 private:
+    /// B_0 x = r in place (r by rows, x by positions); false when the LU solve fails.
+    bool solve_b0(Eigen::VectorXd& x) const {
+        const int nb = static_cast<int>(bump_col_.size());
+        Eigen::VectorXd& xb = scratch_bump_;
+        xb.resize(nb);
+        if (nb > 0) {
+            for (int c = 0; c < nb; ++c) xb[c] = x[bump_row_[c]];
+            xb = lu_.solve(xb).eval();
+            if (lu_.info() != Eigen::Success) return false;
+        }
+        Eigen::VectorXd& out = scratch_full_;
+        out.resize(m_);
+        for (int c = 0; c < nb; ++c) out[bump_col_[c]] = xb[c];
+        for (int k : singleton_pos_) {
+            const int i = singleton_row_[k];
+            double r = x[i];
+            for (auto [c, a] : b21_[i]) r -= a * xb[c];
+            out[k] = r / singleton_value_[k];
+        }
+        x.swap(out);
+        return true;
+    }
+
+    /// B_0^T y = r in place (r by positions, y by rows).
+    void solve_b0_transposed(Eigen::VectorXd& y) const {
+        const int nb = static_cast<int>(bump_col_.size());
+        Eigen::VectorXd& out = scratch_full_;
+        out.resize(m_);
+        for (int k : singleton_pos_) out[singleton_row_[k]] = y[k] / singleton_value_[k];
+        if (nb > 0) {
+            Eigen::VectorXd& rb = scratch_bump_;
+            rb.resize(nb);
+            for (int c = 0; c < nb; ++c) rb[c] = y[bump_col_[c]];
+            for (int k : singleton_pos_) {
+                const int i = singleton_row_[k];
+                for (auto [c, a] : b21_[i]) rb[c] -= a * out[i];
+            }
+            rb = lu_.transpose().solve(rb).eval();
+            for (int c = 0; c < nb; ++c) out[bump_row_[c]] = rb[c];
+        }
+        y.swap(out);
+    }
+
+    std::vector<int> singleton_pos_;       ///< the positions of the singletons
+    mutable Eigen::VectorXd scratch_full_, scratch_bump_; ///< solve work space (a solve is not reentrant)
+    std::vector<int> singleton_row_;       ///< per position: its singleton's row, -1 in the bump
+    std::vector<double> singleton_value_;  ///< per position: the singleton's value
+    std::vector<int> bump_col_, bump_row_; ///< the bump's positions and rows, in local order
+    std::vector<int> local_row_;           ///< per row: its bump index, -1 for singleton rows
+    std::vector<std::vector<std::pair<int, double>>> b21_; ///< per singleton row: (bump column, value)
+
     struct eta {
         int row = 0;
         double pivot = 1.0;
