@@ -68,7 +68,7 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
     const double ub = first.tour_length + 1e-7 * std::max(1.0, first.tour_length);
     limits group_lim = opt.lim;
     group_lim.time_limit_s = std::max(0.0, group_tour_time_share * (opt.lim.time_limit_s - clock.elapsed_s()));
-    const double any_route = bounds ? bounds->group_tour(group_tour_groups, group_lim) : 0.0;
+    const double route_bound = bounds ? bounds->group_tour(group_tour_groups, group_lim) : 0.0;
     std::vector<char> in_start(n, 0);
     for (int v : first.standpoints) in_start[v] = 1;
     np.banned.assign(n, 0);
@@ -92,7 +92,7 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
             if (kept) tp.edges.push_back({a, b, c, 0.0, two_node_tour ? 2.0 : 1.0});
         }
     if (bounds)
-        opt.log(log_level::info, "tour bounds: every route >= " + std::to_string(any_route) + " m; no route <= " +
+        opt.log(log_level::info, "tour bounds: every route >= " + std::to_string(route_bound) + " m; no route <= " +
                                      std::to_string(first.tour_length) + " m uses " +
                                      std::to_string(std::count(np.banned.begin(), np.banned.end(), 1)) + " of " +
                                      std::to_string(n) + " candidates or " +
@@ -113,7 +113,7 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
     }
     out.status = !level1_proven && r.status == termination::optimal ? first.status : r.status;
     out.optimal = level1_proven && r.status == termination::optimal;
-    out.bound_tour_length = r.status == termination::optimal ? r.bound : std::max(r.bound, any_route);
+    out.bound_tour_length = r.status == termination::optimal ? r.bound : std::max(r.bound, route_bound);
     out.gap = r.status == termination::optimal
                   ? r.gap
                   : std::max(0.0, out.tour_length - out.bound_tour_length) / std::max(1.0, out.tour_length);

@@ -50,12 +50,12 @@ public:
         }
         bump_col_.clear();
         bump_row_.clear();
-        local_row_.assign(m_, -1);
+        std::vector<int> local_row(m_, -1); // per row: its bump index, -1 for singleton rows
         singleton_pos_.clear();
         for (int k = 0; k < m_; ++k)
             (singleton_row_[k] < 0 ? bump_col_ : singleton_pos_).push_back(k);
         for (int i = 0; i < m_; ++i)
-            if (!row_taken[i]) local_row_[i] = static_cast<int>(bump_row_.size()), bump_row_.push_back(i);
+            if (!row_taken[i]) local_row[i] = static_cast<int>(bump_row_.size()), bump_row_.push_back(i);
         if (bump_col_.size() != bump_row_.size()) return false; // an empty column: singular
         const int nb = static_cast<int>(bump_col_.size());
         std::vector<Eigen::Triplet<double>> t11;
@@ -64,8 +64,8 @@ public:
             for (sparse::InnerIterator it(b, bump_col_[c]); it; ++it) {
                 const int i = static_cast<int>(it.row());
                 if (it.value() == 0.0) continue;
-                if (local_row_[i] >= 0)
-                    t11.emplace_back(local_row_[i], c, it.value());
+                if (local_row[i] >= 0)
+                    t11.emplace_back(local_row[i], c, it.value());
                 else
                     b21_[i].emplace_back(c, it.value());
             }
@@ -83,11 +83,8 @@ public:
         Eigen::VectorXd v(m_);
         for (int i = 0; i < m_; ++i) v[i] = u(rng);
         Eigen::VectorXd back = b * v;
+        if (!solve_b0(back) || !back.allFinite() || (back - v).lpNorm<Eigen::Infinity>() > accuracy) return false;
         ok_ = true;
-        if (!solve_b0(back) || !back.allFinite() || (back - v).lpNorm<Eigen::Infinity>() > accuracy) {
-            ok_ = false;
-            return false;
-        }
         return true;
     }
 
@@ -202,7 +199,6 @@ private:
     std::vector<int> singleton_row_;       ///< per position: its singleton's row, -1 in the bump
     std::vector<double> singleton_value_;  ///< per position: the singleton's value
     std::vector<int> bump_col_, bump_row_; ///< the bump's positions and rows, in local order
-    std::vector<int> local_row_;           ///< per row: its bump index, -1 for singleton rows
     std::vector<std::vector<std::pair<int, double>>> b21_; ///< per singleton row: (bump column, value)
 
     struct eta {

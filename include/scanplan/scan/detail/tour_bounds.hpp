@@ -62,11 +62,7 @@ public:
     double any_route() const {
         double far = 0.0;
         for (std::size_t a = 0; a < groups_.size(); ++a)
-            for (std::size_t b = a + 1; b < groups_.size(); ++b) {
-                double ab = inf;
-                for (int r : groups_[a]) ab = std::min(ab, to_group_[b * n_ + r]);
-                far = std::max(far, ab);
-            }
+            for (std::size_t b = a + 1; b < groups_.size(); ++b) far = std::max(far, set_distance(a, b));
         return closed_ ? 2.0 * far : far;
     }
 
@@ -75,8 +71,8 @@ public:
     /// is at least their set distance D(R1, R2) = min d(r1, r2) (geodesics
     /// obey the triangle inequality), so the optimal TSP (closed) or
     /// Hamiltonian path (open) over any subset of groups under D bounds every
-    /// route. The subset is the `max_groups` groups picked farthest-first; the
-    /// TSP's proven bound is used, so a time limit keeps the bound valid.
+    /// route. Subsets of up to `max_groups` compact groups are tried (see
+    /// below); the TSP's proven bound is used, so a time limit keeps it valid.
     double group_tour(int max_groups, const limits& lim = {}) const {
         const int g = static_cast<int>(groups_.size());
         double best = any_route();
@@ -84,9 +80,7 @@ public:
         std::vector<double> D(static_cast<std::size_t>(g) * g, 0.0);
         for (int a = 0; a < g; ++a)
             for (int b = a + 1; b < g; ++b) {
-                double ab = inf;
-                for (int r : groups_[a]) ab = std::min(ab, to_group_[static_cast<std::size_t>(b) * n_ + r]);
-                D[static_cast<std::size_t>(a) * g + b] = D[static_cast<std::size_t>(b) * g + a] = ab;
+                D[static_cast<std::size_t>(a) * g + b] = D[static_cast<std::size_t>(b) * g + a] = set_distance(a, b);
             }
         // Set distances obey no triangle inequality: a wide group is near groups
         // far apart and lets the TSP shortcut through it. So the groups are
@@ -102,7 +96,6 @@ public:
         const deadline clock(lim);
         for (double quantile : {0.25, 0.5, 0.75, 1.0}) {
             const double widest = sorted[std::min<std::size_t>(g - 1, static_cast<std::size_t>(quantile * (g - 1)))];
-            std::vector<int> pick;
             int a0 = -1, b0 = -1;
             for (int a = 0; a < g; ++a)
                 for (int b = a + 1; b < g; ++b)
@@ -110,16 +103,17 @@ public:
                         (a0 < 0 || D[static_cast<std::size_t>(a) * g + b] > D[static_cast<std::size_t>(a0) * g + b0]))
                         a0 = a, b0 = b;
             if (a0 < 0) continue;
-            pick = {a0, b0};
-            std::vector<double> gap(g, inf);
+            std::vector<int> pick = {a0, b0};
+            std::vector<double> gap(g); // distance to the nearest chosen group
+            for (int c = 0; c < g; ++c)
+                gap[c] = std::min(D[static_cast<std::size_t>(c) * g + a0], D[static_cast<std::size_t>(c) * g + b0]);
             std::vector<char> in(g, 0);
             in[a0] = in[b0] = 1;
             while (static_cast<int>(pick.size()) < max_groups) {
                 int far = -1;
                 for (int c = 0; c < g; ++c) {
                     if (in[c] || diameter[c] > widest) continue;
-                    gap[c] = std::min({gap[c], D[static_cast<std::size_t>(c) * g + pick[pick.size() - 2]],
-                                       D[static_cast<std::size_t>(c) * g + pick.back()]});
+                    gap[c] = std::min(gap[c], D[static_cast<std::size_t>(c) * g + pick.back()]);
                     if (far < 0 || gap[c] > gap[far]) far = c;
                 }
                 if (far < 0 || !(gap[far] > 0.0)) break; // the rest meet a chosen group
@@ -163,6 +157,12 @@ public:
 private:
     static constexpr double inf = std::numeric_limits<double>::infinity();
     std::size_t index(int a, int b) const { return static_cast<std::size_t>(a) * n_ + b; }
+    /// D(R_a, R_b) = min over r in R_a of d(r, R_b).
+    double set_distance(std::size_t a, std::size_t b) const {
+        double ab = inf;
+        for (int r : groups_[a]) ab = std::min(ab, to_group_[b * n_ + r]);
+        return ab;
+    }
 
     int n_;
     bool closed_;
