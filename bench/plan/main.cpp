@@ -1,6 +1,6 @@
 // bench/plan: the paper's Table 2 on the shipped scenes (seconds, tour length
-// and proven gap per method) and a table of redundancy 1 vs 2.
-// usage: scanplan_bench_plan [--time-limit S] [--max-candidates N] [--methods a,b] [SCENE.geojson ...]
+// and proven gap per method) and a table of redundancy 1 vs 2 (up to K).
+// usage: scanplan_bench_plan [--time-limit S] [--max-candidates N] [--methods a,b] [--max-redundancy K] [SCENE.geojson ...]
 #include <scanplan/geometry/compute_scene_geometry.hpp>
 #include <scanplan/graph/algorithms.hpp>
 #include <scanplan/io/scene.hpp>
@@ -36,11 +36,12 @@ std::string gap_of(const scanplan::scan::plan& p) {
 
 int main(int argc, char** argv) {
     double time_limit = 600.0;
-    int max_candidates = 660;
+    int max_candidates = 660, max_redundancy = 2;
     std::vector<std::string> methods = {"twostep", "onestep", "localsearch", "ls+onestep"}, files;
     for (int k = 1; k < argc; ++k) {
         if (std::strcmp(argv[k], "--time-limit") == 0 && k + 1 < argc) time_limit = std::stod(argv[++k]);
         else if (std::strcmp(argv[k], "--max-candidates") == 0 && k + 1 < argc) max_candidates = std::stoi(argv[++k]);
+        else if (std::strcmp(argv[k], "--max-redundancy") == 0 && k + 1 < argc) max_redundancy = std::stoi(argv[++k]);
         else if (std::strcmp(argv[k], "--methods") == 0 && k + 1 < argc) {
             methods.clear();
             std::stringstream ss(argv[++k]);
@@ -56,13 +57,12 @@ int main(int argc, char** argv) {
     std::printf("%-14s %6s %4s", "scene", "cands", "sp");
     for (const auto& m : methods) std::printf(" | %-11s %8s %9s %7s", m.c_str(), "s", "tour", "gap");
     std::printf("\n");
-    struct redundancy_row {
-        std::string scene;
-        int sp1, sp2, bridges1, bridges2;
-        double tour1, tour2, s1, s2;
-        bool proven1, proven2;
+    struct redundancy_cell {
+        int sp, bridges;
+        double tour, s;
+        bool proven;
     };
-    std::vector<redundancy_row> rows;
+    std::vector<std::pair<std::string, std::vector<redundancy_cell>>> rows; // per scene, per k = 1..max_redundancy
     for (const auto& f : files) {
         const auto s = scanplan::io::read_scene(f);
         const auto g = scanplan::geometry::compute_scene_geometry(s.description);
@@ -90,19 +90,27 @@ int main(int argc, char** argv) {
             std::printf("%-14s LocalSearch / OneStep: tour %.4f, time %.3f (OneStep %s)\n", "", plans[ls].tour_length / plans[os].tour_length,
                         plans[ls].time_s / std::max(1e-9, plans[os].time_s), plans[os].optimal ? "proven" : "stopped at the limit");
         std::fflush(stdout);
-        scanplan::scan::plan_options one, two;
-        one.lim.time_limit_s = two.lim.time_limit_s = time_limit;
-        two.redundancy = 2;
-        const auto p1 = scanplan::scan::solve_plan(g, one), p2 = scanplan::scan::solve_plan(g, two);
-        rows.push_back({name, static_cast<int>(p1.standpoints.size()), static_cast<int>(p2.standpoints.size()),
-                        bridges_of(p1, n), bridges_of(p2, n), p1.tour_length, p2.tour_length, p1.time_s, p2.time_s,
-                        p1.optimal, p2.optimal});
+        rows.emplace_back(name, std::vector<redundancy_cell>{});
+        for (int k = 1; k <= max_redundancy; ++k) {
+            scanplan::scan::plan_options opt;
+            opt.lim.time_limit_s = time_limit;
+            opt.redundancy = k;
+            const auto p = scanplan::scan::solve_plan(g, opt);
+            rows.back().second.push_back(
+                {static_cast<int>(p.standpoints.size()), bridges_of(p, n), p.tour_length, p.time_s, p.optimal});
+        }
     }
-    std::printf("\nRedundancy 1 vs 2 (TwoStep; bridges = single registrations whose failure splits the network)\n");
-    std::printf("%-14s | %4s %9s %7s %7s %6s | %4s %9s %7s %7s %6s\n", "scene", "sp", "tour", "bridges", "s", "proven",
-                "sp", "tour", "bridges", "s", "proven");
-    for (const auto& r : rows)
-        std::printf("%-14s | %4d %9.2f %7d %7.1f %6s | %4d %9.2f %7d %7.1f %6s\n", r.scene.c_str(), r.sp1, r.tour1,
-                    r.bridges1, r.s1, r.proven1 ? "yes" : "no", r.sp2, r.tour2, r.bridges2, r.s2, r.proven2 ? "yes" : "no");
+    std::printf("\nRedundancy 1 to %d (TwoStep; bridges = single registrations whose failure splits the network,\n"
+                "counted before pruning; sp 0 = infeasible or no plan within the limit)\n",
+                max_redundancy);
+    std::printf("%-14s", "scene");
+    for (int k = 1; k <= max_redundancy; ++k) std::printf(" | k=%-2d %4s %9s %7s %7s %6s", k, "sp", "tour", "bridges", "s", "proven");
+    std::printf("\n");
+    for (const auto& [scene, cells] : rows) {
+        std::printf("%-14s", scene.c_str());
+        for (const auto& c : cells)
+            std::printf(" | %4s %4d %9.2f %7d %7.1f %6s", "", c.sp, c.tour, c.bridges, c.s, c.proven ? "yes" : "no");
+        std::printf("\n");
+    }
     return 0;
 }

@@ -12,6 +12,7 @@
 #include <scanplan/scan/planner.hpp>
 
 #include <algorithm>
+#include <initializer_list>
 #include <map>
 #include <set>
 #include <string>
@@ -71,14 +72,8 @@ void check_plan(const g::scene_geometry& geo, const scan::plan& p, int redundanc
     for (const auto& c : graph::components(n, weighted, 0.5))
         if (on[c.front()] || std::any_of(c.begin(), c.end(), [&](int v) { return on[v] != 0; })) ++components;
     CHECK(components == 1);
-    if (redundancy == 2) { // after pruning the pendant standpoints once, no bridge is left
-        std::vector<int> degree(n, 0);
-        for (auto [a, b] : edges) ++degree[a], ++degree[b];
-        std::vector<std::pair<int, int>> kept;
-        for (auto [a, b] : edges)
-            if (degree[a] >= 2 && degree[b] >= 2) kept.emplace_back(a, b);
-        CHECK(graph::bridges(n, kept).empty());
-    }
+    if (redundancy >= 2) // after pruning the pendant standpoints once, k edge-disjoint paths join every two left
+        CHECK(test_support::pruned_edge_connectivity(n, edges) >= redundancy);
     // Route: the geodesic paths between consecutive standpoints stay in P, outside
     // the restricted areas, cross no wall, and add up to the reported length.
     double length = 0;
@@ -93,9 +88,9 @@ void check_plan(const g::scene_geometry& geo, const scan::plan& p, int redundanc
     CHECK(p.tour_length == doctest::Approx(length).epsilon(1e-6));
 }
 
-void check_methods(const std::string& name, double time_limit) {
+void check_methods(const std::string& name, double time_limit, std::initializer_list<int> redundancies) {
     const auto& geo = scene(name);
-    for (int k : {1, 2}) {
+    for (int k : redundancies) {
         CAPTURE(name);
         CAPTURE(k);
         scan::plan_options opt;
@@ -119,8 +114,8 @@ void check_methods(const std::string& name, double time_limit) {
 
 } // namespace
 
-TEST_CASE("plans on waterloo_a: every method and redundancy 1 and 2 pass the independent checks") {
-    check_methods("waterloo_a", 20.0);
+TEST_CASE("plans on waterloo_a: every method and redundancy 1, 2 and 3 pass the independent checks") {
+    check_methods("waterloo_a", 20.0, {1, 2, 3});
 }
 
 TEST_CASE("the default and paper formulations agree on waterloo_c's fewest standpoints") {
@@ -156,7 +151,8 @@ TEST_CASE("open routes on waterloo_c: TwoStep and LocalSearch paths") {
 
 TEST_SUITE("long") {
     TEST_CASE("plans on the other real scenes of up to 660 candidates pass the independent checks") {
-        for (const char* name : {"waterloo_c", "mlstruct_302", "mlstruct_748", "bavaria_block"}) check_methods(name, 120.0);
+        for (const char* name : {"waterloo_c", "mlstruct_302", "mlstruct_748", "bavaria_block"})
+            check_methods(name, 60.0, {1, 2});
     }
 }
 

@@ -3,10 +3,12 @@
 #include <doctest/doctest.h>
 
 #include "../support/grid_scene.hpp"
+#include "../support/independent_checks.hpp"
 
 #include <scanplan/scan/planner.hpp>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -95,6 +97,66 @@ std::pair<int, double> brute_force(const geometry::scene_geometry& g) {
     return {best_k, best_tour};
 }
 
+/// Definition 1 of the paper, by enumeration: the standpoints of degree >= 2
+/// in the induced registration network induce a k-edge-connected graph
+/// (every node set of it, split from the rest, is crossed by >= k links).
+bool after_pruning_k_edge_connected(const geometry::scene_geometry& g, const std::vector<int>& chosen, int k) {
+    const int n = static_cast<int>(g.candidates.size());
+    std::vector<char> on(n, 0);
+    for (int v : chosen) on[v] = 1;
+    std::vector<int> degree(n, 0);
+    for (const auto& e : g.registrability)
+        if (on[e.p] && on[e.q]) ++degree[e.p], ++degree[e.q];
+    std::vector<int> core, index(n, -1);
+    for (int v : chosen)
+        if (degree[v] >= 2) index[v] = static_cast<int>(core.size()), core.push_back(v);
+    const int c = static_cast<int>(core.size());
+    if (c <= 1) return true;
+    std::vector<std::pair<int, int>> links;
+    for (const auto& e : g.registrability)
+        if (index[e.p] >= 0 && index[e.q] >= 0) links.emplace_back(index[e.p], index[e.q]);
+    for (int S = 1; S < (1 << c) - 1; S += 2) { // node 0 of the core on the S side
+        int crossing = 0;
+        for (auto [a, b] : links) crossing += ((S >> a & 1) != (S >> b & 1)) ? 1 : 0;
+        if (crossing < k) return false;
+    }
+    return true;
+}
+
+/// Brute force with redundancy k: the fewest covering, connected, after-pruning-k-edge-connected
+/// standpoints and the shortest closed tour among such sets; {0, 0} when there is none.
+std::pair<int, double> brute_force_redundant(const geometry::scene_geometry& g, int k) {
+    const int n = static_cast<int>(g.candidates.size());
+    for (int count = 1; count <= n; ++count) {
+        double best = 1e18;
+        for (int mask = 1; mask < (1 << n); ++mask) {
+            if (std::popcount(static_cast<unsigned>(mask)) != count) continue;
+            std::vector<int> chosen;
+            for (int v = 0; v < n; ++v)
+                if (mask >> v & 1) chosen.push_back(v);
+            if (!covers(g, chosen) || !connected(g, chosen) || !after_pruning_k_edge_connected(g, chosen, k)) continue;
+            // Held-Karp: at[S][j] = shortest path from chosen[0] through the set S of the others, ending at j.
+            const int m = count - 1;
+            if (m == 0) best = 0.0;
+            std::vector<double> at(static_cast<std::size_t>(1 << m) * std::max(m, 1), 1e18);
+            for (int j = 0; j < m; ++j) at[(std::size_t(1) << j) * m + j] = g.routes(chosen[0], chosen[j + 1]);
+            for (int S = 1; S < (1 << m); ++S)
+                for (int j = 0; j < m; ++j) {
+                    const double here = at[static_cast<std::size_t>(S) * m + j];
+                    if (!(S >> j & 1) || here >= 1e17) continue;
+                    if (S == (1 << m) - 1) best = std::min(best, here + g.routes(chosen[j + 1], chosen[0]));
+                    for (int t = 0; t < m; ++t)
+                        if (!(S >> t & 1)) {
+                            double& next = at[static_cast<std::size_t>(S | 1 << t) * m + t];
+                            next = std::min(next, here + g.routes(chosen[j + 1], chosen[t + 1]));
+                        }
+                }
+        }
+        if (best < 1e17) return {count, best};
+    }
+    return {0, 0.0};
+}
+
 } // namespace
 
 TEST_CASE("TwoStep picks the fewest connected standpoints and their shortest tour") {
@@ -137,6 +199,81 @@ TEST_CASE("TwoStep with redundancy 2 leaves no bridge between non-pendant parts"
     scan::plan_options one;
     const scan::plan p1 = scan::solve_plan(g, one);
     CHECK(p.standpoints.size() >= p1.standpoints.size());
+}
+
+TEST_CASE("redundancy 2 and 3 give the brute-force optimum of Definition 1 (TwoStep, OneStep, both formulations)") {
+    // Corner walls on the 4 x 3 grid with diagonal links: corners have 3 links, inner nodes up to 8.
+    const auto g = grid_scene({{0}, {3}, {8}, {11}}, true);
+    int previous = 0;
+    for (int k : {2, 3}) {
+        CAPTURE(k);
+        const auto [count, tour] = brute_force_redundant(g, k);
+        REQUIRE(count > 0);
+        CHECK(count > previous); // brute force: 7 standpoints for k = 2, 9 for k = 3, so the k = 3 cuts bind
+        previous = count;
+        for (const char* formulation : {"default", "paper"})
+            for (const char* method : {"twostep", "onestep"}) {
+                CAPTURE(formulation);
+                CAPTURE(method);
+                scan::plan_options opt;
+                opt.redundancy = k;
+                opt.method = method;
+                opt.formulation = formulation;
+                const scan::plan p = scan::solve_plan(g, opt);
+                REQUIRE(p.status == termination::optimal);
+                CHECK(p.redundancy == k);
+                check_valid_plan(g, p);
+                CHECK(static_cast<int>(p.standpoints.size()) == count);
+                CHECK(after_pruning_k_edge_connected(g, p.standpoints, k));
+                if (std::string(method) == "onestep") CHECK(p.tour_length == doctest::Approx(tour));
+            }
+    }
+}
+
+TEST_CASE("the two measures of Definition 1 agree: cut enumeration and counting edge-disjoint paths") {
+    // Every standpoint set of the diagonal grid; the path count is what the scene tests use.
+    const auto g = grid_scene({}, true);
+    const int n = static_cast<int>(g.candidates.size());
+    int deficient[5] = {0, 0, 0, 0, 0};
+    for (int mask = 1; mask < (1 << n); ++mask) {
+        std::vector<int> chosen;
+        for (int v = 0; v < n; ++v)
+            if (mask >> v & 1) chosen.push_back(v);
+        std::vector<std::pair<int, int>> links;
+        for (const auto& e : g.registrability)
+            if ((mask >> e.p & 1) && (mask >> e.q & 1)) links.emplace_back(e.p, e.q);
+        const int measured = test_support::pruned_edge_connectivity(n, links);
+        for (int k = 1; k <= 4; ++k) {
+            CAPTURE(mask);
+            CAPTURE(k);
+            const bool enumerated = after_pruning_k_edge_connected(g, chosen, k);
+            CHECK(enumerated == (measured >= k));
+            deficient[k] += enumerated ? 0 : 1;
+        }
+    }
+    CHECK(deficient[1] > 0); // every level is met by some sets and missed by others
+    CHECK(deficient[4] > deficient[3]);
+    CHECK(deficient[3] > deficient[2]);
+}
+
+TEST_CASE("a redundancy no set of standpoints reaches is reported infeasible, with the k in the reason") {
+    // The corners (3 links each) would have to hang on one neighbour each, and then no
+    // 4-edge-connected core joins them (brute force).
+    const auto g = grid_scene({{0}, {3}, {8}, {11}}, true);
+    CHECK(brute_force_redundant(g, 4).first == 0);
+    for (const char* formulation : {"default", "paper"}) {
+        CAPTURE(formulation);
+        scan::plan_options opt;
+        opt.redundancy = 4;
+        opt.formulation = formulation;
+        const scan::plan p = scan::solve_plan(g, opt);
+        CHECK(p.status == termination::infeasible);
+        CHECK(p.standpoints.empty());
+        CHECK(p.reason.find("after-pruning-4-edge-connected") != std::string::npos);
+    }
+    scan::plan_options opt;
+    opt.redundancy = 0;
+    CHECK_THROWS_AS(scan::solve_plan(g, opt), scanplan::invalid_argument);
 }
 
 TEST_CASE("an open tour is a path, and an impossible scene is infeasible with a reason") {

@@ -1,11 +1,15 @@
 // Independent checks for tests: wall visibility by direct ray tests in
-// doubles (the definition, not the algorithm) and point-in-polygon.
+// doubles (the definition, not the algorithm), point-in-polygon, and the
+// edge connectivity of a pruned network by counting edge-disjoint paths.
 #pragma once
 
 #include <scanplan/geometry/scene_geometry.hpp>
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
 #include <numbers>
+#include <utility>
 #include <vector>
 
 namespace scanplan::test_support {
@@ -94,6 +98,56 @@ inline double polyline_length(const std::vector<geometry::point>& path) {
     double length = 0;
     for (std::size_t i = 0; i + 1 < path.size(); ++i) length += geometry::distance(path[i], path[i + 1]);
     return length;
+}
+
+/// Definition 1 of the paper, measured: the edge connectivity of the
+/// subgraph that the nodes of degree >= 2 induce in the network `links` on
+/// nodes 0..n-1, by Menger: the fewest edge-disjoint paths from the first
+/// such node to any other, each count found by augmenting paths of unit
+/// capacity (breadth-first; not scanplan's cut code). INT_MAX when at most
+/// one node is left after pruning.
+inline int pruned_edge_connectivity(int n, const std::vector<std::pair<int, int>>& links) {
+    std::vector<int> degree(n, 0);
+    for (auto [a, b] : links) ++degree[a], ++degree[b];
+    std::vector<std::pair<int, int>> core_links;
+    for (auto [a, b] : links)
+        if (degree[a] >= 2 && degree[b] >= 2) core_links.emplace_back(a, b);
+    std::vector<int> core;
+    for (int v = 0; v < n; ++v)
+        if (degree[v] >= 2) core.push_back(v);
+    if (core.size() <= 1) return INT_MAX;
+    const int m = static_cast<int>(core_links.size());
+    std::vector<std::vector<int>> arcs_at(n); // arc 2e: a -> b, 2e + 1: b -> a
+    for (int e = 0; e < m; ++e) arcs_at[core_links[e].first].push_back(2 * e), arcs_at[core_links[e].second].push_back(2 * e + 1);
+    auto head = [&](int arc) { return arc % 2 == 0 ? core_links[arc / 2].second : core_links[arc / 2].first; };
+    int best = INT_MAX;
+    for (std::size_t i = 1; i < core.size(); ++i) {
+        const int s = core[0], t = core[i];
+        std::vector<int> flow(static_cast<std::size_t>(2 * m), 0); // flow on each arc, 0 or 1
+        int paths = 0;
+        while (true) {
+            std::vector<int> via(n, -1);
+            std::vector<char> seen(n, 0);
+            std::vector<int> queue{s};
+            seen[s] = 1;
+            for (std::size_t h = 0; h < queue.size() && !seen[t]; ++h)
+                for (int arc : arcs_at[queue[h]]) {
+                    const int w = head(arc), back = arc ^ 1;
+                    // residual: unused forward capacity, or flow on the reverse arc to cancel
+                    if (seen[w] || (flow[arc] == 1 && flow[back] == 0)) continue;
+                    seen[w] = 1, via[w] = arc, queue.push_back(w);
+                }
+            if (!seen[t]) break;
+            for (int v = t; v != s;) {
+                const int arc = via[v];
+                if (flow[arc ^ 1] == 1) flow[arc ^ 1] = 0; else flow[arc] = 1;
+                v = head(arc ^ 1);
+            }
+            ++paths;
+        }
+        best = std::min(best, paths);
+    }
+    return best;
 }
 
 } // namespace scanplan::test_support

@@ -38,7 +38,7 @@ struct plan {
     double gap = 0.0;                          ///< relative gap of the last level solved
     double bound_standpoints = 0.0;            ///< proven lower bound on the number of standpoints
     double bound_tour_length = 0.0;            ///< proven lower bound on the tour (for these standpoints)
-    int redundancy = 1;                        ///< 1 connected, 2 after-pruning-2-edge-connected
+    int redundancy = 1;                        ///< 1 connected, k >= 2 after-pruning-k-edge-connected
     long long nodes = 0;                       ///< branch-and-cut nodes over all levels
     double time_s = 0.0;
     std::string reason;                        ///< why there is no plan (infeasible), in words

@@ -12,7 +12,7 @@ namespace scanplan::scan {
 struct plan_options {
     std::string method = "twostep";      ///< twostep, onestep, localsearch or ls+onestep
     std::string formulation = "default"; ///< default (cuts at fractional points, reductions, heuristics) or paper
-    int redundancy = 1;                  ///< 1 connected, 2 after-pruning-2-edge-connected
+    int redundancy = 1;                  ///< 1 connected, k >= 2 after-pruning-k-edge-connected
     bool closed_tour = true;
     limits lim{};
     logger log{};

@@ -22,9 +22,9 @@ namespace scanplan::scan {
 namespace detail {
 
 inline void check_plan_options(const plan_options& opt) {
-    if (opt.redundancy < 1 || opt.redundancy > 2)
+    if (opt.redundancy < 1)
         throw invalid_argument("scan.redundancy", "redundancy " + std::to_string(opt.redundancy) +
-                                                      " is not supported (1 or 2)");
+                                                      " is not a k of after-pruning-k-edge-connectivity (k >= 1)");
     if (opt.formulation != "default" && opt.formulation != "paper")
         throw invalid_argument("scan.formulation", "unknown formulation '" + opt.formulation + "' (default or paper)");
 }
@@ -52,7 +52,7 @@ inline network_problem scene_network(const geometry::scene_geometry& g, const pl
 /// The fewest standpoints (level 1 of TwoStep and OneStep). The default
 /// formulation drops dominated candidates first (redundancy 1; exact for the
 /// count) and adds the greedy heuristic; every formulation starts from a
-/// greedy plan (greedy_cover, or greedy_redundant_cover for redundancy 2).
+/// greedy plan (greedy_cover, or greedy_redundant_cover for redundancy >= 2).
 inline level_result fewest_standpoints(const geometry::scene_geometry& g, const plan_options& opt,
                                        const std::vector<int>& start, const limits& lim) {
     network_problem np = scene_network(g, opt);
@@ -85,7 +85,8 @@ inline level_result fewest_standpoints(const geometry::scene_geometry& g, const 
 /// standpoints are chosen, and the chosen standpoints' registration network
 /// is connected (vertex-cut inequalities, also at fractional points; the
 /// paper formulation: single-commodity flow), with redundancy 2 also edge
-/// variables and the paper's bridge cuts (eq. 15). Level 2: the exact
+/// variables and the paper's bridge cuts (eq. 15), with redundancy k >= 3
+/// edge and core variables and core cuts (network_separators). Level 2: the exact
 /// shortest closed (or open) tour over the chosen standpoints.
 inline plan solve_two_step(const geometry::scene_geometry& g, const plan_options& opt) {
     detail::check_plan_options(opt);
@@ -108,7 +109,7 @@ inline plan solve_two_step(const geometry::scene_geometry& g, const plan_options
         if (l1.status == termination::infeasible)
             out.reason = std::string("no set of candidates covers every coverable wall") +
                          (g.floor_faces.empty() ? "" : " and floor face") + " with a connected" +
-                         (opt.redundancy == 2 ? ", after-pruning-2-edge-connected" : "") + " registration network";
+                         (opt.redundancy >= 2 ? ", after-pruning-" + std::to_string(opt.redundancy) + "-edge-connected" : std::string()) + " registration network";
         out.time_s = clock.elapsed_s();
         return out;
     }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <memory>
 #include <numeric>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -124,60 +125,80 @@ inline std::vector<int> greedy_cover(const network_problem& np, std::span<const 
     return out;
 }
 
-/// A greedy plan whose registration network is after-pruning-2-edge-
-/// connected: greedy_cover, then while the network with its pendant nodes
-/// pruned has a bridge a-b, add a candidate registrable with both sides of
-/// it (or two registrable candidates, one per side), which closes a cycle
-/// through the bridge. Returns empty when it gets stuck.
+/// A greedy plan whose registration network is after-pruning-k-edge-
+/// connected (k = np.redundancy >= 2): greedy_cover, then while the network
+/// with its pendant nodes pruned has a cut of fewer than k links (for k = 2
+/// a bridge; else a minimum cut of the pruned network), add the candidate
+/// registrable with both sides of it that has the most links to them (or
+/// two registrable candidates, one per side), which adds a path across the
+/// cut. Returns empty when it gets stuck.
 inline std::vector<int> greedy_redundant_cover(const network_problem& np, std::span<const double> weight) {
     std::vector<int> chosen = greedy_cover(np, weight);
     if (chosen.empty()) return chosen;
-    const int m = np.nodes;
+    const int m = np.nodes, k = np.redundancy;
     auto is_fixed = [&](int v) { return !np.fixed.empty() && np.fixed[v]; };
     auto is_banned = [&](int v) { return !np.banned.empty() && np.banned[v] && !is_fixed(v); };
     std::vector<std::vector<int>> adj(m);
     for (auto [a, b] : np.registration) adj[a].push_back(b), adj[b].push_back(a);
     std::vector<char> on(m, 0);
     for (int v : chosen) on[v] = 1;
-    for (int round = 0; round < m; ++round) {
+    // The two sides (membership over all nodes) of a cut of the pruned network with fewer than k links, if any.
+    auto deficient_cut = [&]() -> std::optional<std::pair<std::vector<char>, std::vector<char>>> {
         std::vector<int> degree(m, 0);
         std::vector<std::pair<int, int>> induced, kept;
         for (auto [a, b] : np.registration)
             if (on[a] && on[b]) induced.emplace_back(a, b), ++degree[a], ++degree[b];
         for (auto [a, b] : induced)
             if (degree[a] >= 2 && degree[b] >= 2) kept.emplace_back(a, b);
-        const auto br = graph::bridges(m, kept);
-        if (br.empty()) break;
-        const auto [a, b] = kept[br.front()];
-        // The two sides of the bridge in the kept network.
-        std::vector<std::vector<int>> kadj(m);
-        for (std::size_t e = 0; e < kept.size(); ++e)
-            if (static_cast<int>(e) != br.front()) kadj[kept[e].first].push_back(kept[e].second), kadj[kept[e].second].push_back(kept[e].first);
-        auto side_of = [&](int s) {
-            std::vector<char> in(m, 0);
-            std::vector<int> q{s};
-            in[s] = 1;
-            for (std::size_t h = 0; h < q.size(); ++h)
-                for (int w : kadj[q[h]])
-                    if (!in[w]) in[w] = 1, q.push_back(w);
-            return in;
-        };
-        const auto A = side_of(a), B = side_of(b);
-        auto touches = [&](int w, const std::vector<char>& side) {
-            return std::any_of(adj[w].begin(), adj[w].end(), [&](int u) { return side[u] != 0; });
-        };
-        int pick = -1;
-        for (int w = 0; w < m && pick < 0; ++w)
-            if (!on[w] && !is_banned(w) && touches(w, A) && touches(w, B)) pick = w;
+        std::vector<char> A(m, 0), B(m, 0);
+        if (k == 2) {
+            const auto br = graph::bridges(m, kept);
+            if (br.empty()) return std::nullopt;
+            std::vector<graph::weighted_edge> rest;
+            for (std::size_t e = 0; e < kept.size(); ++e)
+                if (static_cast<int>(e) != br.front()) rest.push_back({kept[e].first, kept[e].second, 1.0});
+            for (const auto& c : graph::components(m, rest, 0.5)) {
+                if (std::binary_search(c.begin(), c.end(), kept[br.front()].first))
+                    for (int v : c) A[v] = 1;
+                if (std::binary_search(c.begin(), c.end(), kept[br.front()].second))
+                    for (int v : c) B[v] = 1;
+            }
+            return std::pair{std::move(A), std::move(B)};
+        }
+        std::vector<int> core, local(m, -1);
+        for (int v = 0; v < m; ++v)
+            if (on[v] && degree[v] >= 2) local[v] = static_cast<int>(core.size()), core.push_back(v);
+        if (core.size() < 2) return std::nullopt;
+        std::vector<graph::weighted_edge> w;
+        for (auto [a, b] : kept) w.push_back({local[a], local[b], 1.0});
+        const graph::cut_side c = graph::global_min_cut(static_cast<int>(core.size()), w);
+        if (c.value >= k - 0.5) return std::nullopt;
+        for (int v : core) B[v] = 1;
+        for (int i : c.side) A[core[i]] = 1, B[core[i]] = 0;
+        return std::pair{std::move(A), std::move(B)};
+    };
+    auto links_to = [&](int w, const std::vector<char>& side) {
+        return static_cast<int>(std::count_if(adj[w].begin(), adj[w].end(), [&](int u) { return side[u] != 0; }));
+    };
+    for (int round = 0; round < m; ++round) {
+        const auto cut = deficient_cut();
+        if (!cut) break;
+        const auto& [A, B] = *cut;
+        int pick = -1, pick_links = 0;
+        for (int w = 0; w < m; ++w) {
+            if (on[w] || is_banned(w)) continue;
+            const int a = links_to(w, A), b = links_to(w, B);
+            if (a > 0 && b > 0 && a + b > pick_links) pick = w, pick_links = a + b;
+        }
         if (pick >= 0) {
             on[pick] = 1;
             continue;
         }
         int p1 = -1, p2 = -1;
         for (int w = 0; w < m && p1 < 0; ++w) {
-            if (on[w] || is_banned(w) || !touches(w, A)) continue;
+            if (on[w] || is_banned(w) || !links_to(w, A)) continue;
             for (int u : adj[w])
-                if (!on[u] && !is_banned(u) && touches(u, B)) {
+                if (!on[u] && !is_banned(u) && links_to(u, B)) {
                     p1 = w, p2 = u;
                     break;
                 }
@@ -185,6 +206,7 @@ inline std::vector<int> greedy_redundant_cover(const network_problem& np, std::s
         if (p1 < 0) return {};
         on[p1] = on[p2] = 1;
     }
+    if (deficient_cut()) return {};
     std::vector<int> out;
     for (int v = 0; v < m; ++v)
         if (on[v]) out.push_back(v);

@@ -26,8 +26,9 @@ namespace scanplan::scan::detail {
 
 /// A covering problem on local nodes 0..m-1: every row needs a chosen node,
 /// the chosen nodes' registration network is connected (redundancy 1) or
-/// after-pruning-2-edge-connected (2), `fixed` nodes are chosen, `banned`
-/// ones are not. Rows and edges use local ids.
+/// after-pruning-k-edge-connected (redundancy k >= 2: the nodes of degree
+/// >= 2 in it induce a k-edge-connected graph), `fixed` nodes are chosen,
+/// `banned` ones are not. Rows and edges use local ids.
 struct network_problem {
     int nodes = 0;
     std::vector<std::vector<int>> rows;
@@ -58,15 +59,19 @@ struct tour_problem {
 /// Where the covering part lives in an lp_problem.
 struct network_columns {
     std::vector<int> x;                 ///< per node
-    std::vector<int> z;                 ///< per registration edge (redundancy 2)
+    std::vector<int> z;                 ///< per registration edge (redundancy >= 2)
+    std::vector<int> d;                 ///< per node: 1 when it keeps degree >= 2 (redundancy >= 3)
     int w_begin = -1;                   ///< paper: the sink columns w_v = w_begin + v
     int f_begin = -1;                   ///< paper: flows f_ab = f_begin + 2e, f_ba = f_begin + 2e + 1
 };
 
 /// Adds the covering part: x columns (cost `x_cost` for free nodes), the
-/// coverage rows, for redundancy 2 the edge columns z with z <= x_a, z <=
-/// x_b, z >= x_a + x_b - 1, and in the paper formulation the flow columns
-/// and rows of its eqs. (5)-(8).
+/// coverage rows, for redundancy >= 2 the edge columns z with z <= x_a, z <=
+/// x_b, z >= x_a + x_b - 1, for redundancy k >= 3 the core columns d_v
+/// (binary: v has degree >= 2 in the network, so it stays after pruning)
+/// with d_v <= x_v, 2 d_v <= z(delta(v)) and z(delta(v)) <= 1 + (deg v - 1)
+/// d_v, and in the paper formulation the flow columns and rows of its eqs.
+/// (5)-(8).
 inline network_columns add_network(lp::problem_builder& build, const network_problem& np, double x_cost) {
     network_columns c;
     for (int v = 0; v < np.nodes; ++v) {
@@ -94,6 +99,28 @@ inline network_columns add_network(lp::problem_builder& build, const network_pro
             build.add(i, c.x[b], 1.0);
             build.add(i, z, -1.0);
         }
+    if (np.redundancy >= 3) { // binary z fix d: degree >= 2 forces d = 1, degree <= 1 forces d = 0
+        std::vector<std::vector<int>> z_at(m);
+        for (std::size_t e = 0; e < np.registration.size(); ++e) {
+            z_at[np.registration[e].first].push_back(c.z[e]);
+            z_at[np.registration[e].second].push_back(c.z[e]);
+        }
+        for (int v = 0; v < m; ++v) {
+            const int d = build.add_col(0.0, 0.0, 1.0, std::string("d").append(std::to_string(v)), lp::var_kind::integer);
+            c.d.push_back(d);
+            const int below_x = build.add_row(-lp::inf, 0.0);
+            build.add(below_x, d, 1.0);
+            build.add(below_x, c.x[v], -1.0);
+            const int two_edges = build.add_row(0.0, lp::inf);
+            build.add(two_edges, d, -2.0);
+            for (int z : z_at[v]) build.add(two_edges, z, 1.0);
+            const double deg = static_cast<double>(z_at[v].size());
+            if (deg < 2) continue;
+            const int one_edge_unless_core = build.add_row(-lp::inf, 1.0);
+            build.add(one_edge_unless_core, d, -(deg - 1.0));
+            for (int z : z_at[v]) build.add(one_edge_unless_core, z, 1.0);
+        }
+    }
     if (np.paper && m > 1) { // Shirabe's flow: (5) one sink, (6) w <= x, (7) outflow <= (|V|-1) x, (8) balance
         std::vector<int> w(m);
         for (int v = 0; v < m; ++v)
@@ -141,8 +168,11 @@ private:
     S& s_;
 };
 
-/// The separators of the covering part (connectivity and bridges), built
-/// over the columns; they live as long as this object.
+/// The separators of the covering part, built over the columns; they live
+/// as long as this object: connectivity of the chosen nodes (default
+/// formulation; the paper's uses flow rows), for redundancy 2 the paper's
+/// bridge cuts (eq. 15), for redundancy k >= 3 the cuts z(delta(S)) >= k
+/// (d_s + d_t - 1) between core nodes (Definition 1 for every k).
 class network_separators {
 public:
     network_separators(const network_problem& np, const network_columns& c) {
@@ -152,7 +182,8 @@ public:
                 if (c.x[v] != v) throw invalid_argument("scan.internal", "node columns must come first");
             connected_.emplace(np.nodes, np.registration);
         }
-        if (np.redundancy >= 2) bridges_.emplace(np.nodes, np.registration, c.z);
+        if (np.redundancy == 2) bridges_.emplace(np.nodes, np.registration, c.z);
+        if (np.redundancy >= 3) core_.emplace(np.nodes, np.registration, c.d, c.z, np.redundancy);
     }
     network_separators(const network_separators&) = delete;
     network_separators& operator=(const network_separators&) = delete;
@@ -161,11 +192,13 @@ public:
     void attach(BC& bc) {
         if (connected_) bc.add_separator(*connected_);
         if (bridges_) bc.add_separator(*bridges_);
+        if (core_) bc.add_separator(*core_);
     }
 
 private:
     std::optional<induced_connectivity> connected_;
     std::optional<graph::bridge_separator> bridges_;
+    std::optional<graph::connectivity_separator> core_;
 };
 
 /// The result of a level: the chosen nodes and, for the tour level, the
@@ -207,8 +240,14 @@ inline void start_network(std::vector<double>& start, const network_problem& np,
                           const std::vector<int>& chosen) {
     std::vector<char> on(np.nodes, 0);
     for (int v : chosen) on[v] = 1, start[c.x[v]] = 1.0;
+    std::vector<int> degree(np.nodes, 0);
     for (std::size_t e = 0; e < c.z.size(); ++e)
-        if (on[np.registration[e].first] && on[np.registration[e].second]) start[c.z[e]] = 1.0;
+        if (on[np.registration[e].first] && on[np.registration[e].second]) {
+            start[c.z[e]] = 1.0;
+            ++degree[np.registration[e].first];
+            ++degree[np.registration[e].second];
+        }
+    for (std::size_t v = 0; v < c.d.size(); ++v) start[c.d[v]] = degree[v] >= 2 ? 1.0 : 0.0;
     if (c.w_begin < 0 || chosen.empty()) return;
     // Flow: a spanning tree of the chosen network towards the sink chosen[0].
     const int m = np.nodes;
