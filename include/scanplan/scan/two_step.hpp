@@ -49,13 +49,36 @@ inline network_problem scene_network(const geometry::scene_geometry& g, const pl
     return np;
 }
 
+/// Share of the time limit that the default formulation gives redundancy
+/// 1's count before a redundancy k >= 2 level: its bound is a row there.
+inline constexpr double connected_bound_time_share = 0.1;
+
 /// The fewest standpoints (level 1 of TwoStep and OneStep). The default
 /// formulation drops dominated candidates first (redundancy 1; exact for the
-/// count) and adds the greedy heuristic; every formulation starts from a
-/// greedy plan (greedy_cover, or greedy_redundant_cover for redundancy >= 2).
+/// count) and adds the greedy heuristic; for redundancy k >= 2 it first
+/// bounds the count with redundancy 1 (every after-pruning-k-edge-connected
+/// network is connected, and that level is much smaller after the presolve)
+/// and holds x(free) >= that bound. Every formulation starts from a greedy
+/// plan (greedy_cover, or greedy_redundant_cover for redundancy >= 2).
 inline level_result fewest_standpoints(const geometry::scene_geometry& g, const plan_options& opt,
                                        const std::vector<int>& start, const limits& lim) {
     network_problem np = scene_network(g, opt);
+    limits rest = lim;
+    long long bound_nodes = 0; // the redundancy-1 bound's
+    if (!np.paper && np.redundancy >= 2) {
+        const deadline clock(lim);
+        plan_options connected = opt;
+        connected.redundancy = 1;
+        limits first = lim;
+        if (std::isfinite(first.time_limit_s)) first.time_limit_s *= connected_bound_time_share;
+        const level_result r1 = fewest_standpoints(g, connected, {}, first);
+        if (r1.status == termination::infeasible) return r1;
+        bound_nodes = r1.nodes;
+        np.min_chosen = static_cast<int>(std::ceil(r1.bound - 1e-6));
+        opt.log(log_level::info, "redundancy " + std::to_string(np.redundancy) + ": at least " +
+                                     std::to_string(np.min_chosen) + " free standpoints (redundancy 1's bound)");
+        rest.time_limit_s = std::max(0.0, lim.time_limit_s - clock.elapsed_s());
+    }
     mip::heuristic h;
     if (!np.paper && np.redundancy == 1) {
         np.banned = dominated_candidates(np.nodes, np.rows, np.registration, g.fixed);
@@ -75,8 +98,10 @@ inline level_result fewest_standpoints(const geometry::scene_geometry& g, const 
         const std::vector<double> ones(static_cast<std::size_t>(np.nodes), 1.0);
         s = np.redundancy >= 2 ? greedy_redundant_cover(np, ones) : greedy_cover(np, ones);
     }
-    level_options lo{lim, opt.log, opt.seed};
-    return solve_cover_level(np, s, lo, std::move(h));
+    level_options lo{rest, opt.log, opt.seed};
+    level_result r = solve_cover_level(np, s, lo, std::move(h));
+    r.nodes += bound_nodes;
+    return r;
 }
 
 } // namespace detail

@@ -36,6 +36,7 @@ struct network_problem {
     std::vector<char> fixed, banned;               ///< per node (empty: none)
     int redundancy = 1;
     bool paper = false;  ///< the paper's formulation: single-commodity flow connectivity, lazy DFJ subtours
+    int min_chosen = 0;  ///< a valid lower bound on the chosen free nodes (a row when > 0), e.g. redundancy 1's
 };
 
 /// One edge of the tour level (local ids; the depot is node `nodes`).
@@ -66,7 +67,7 @@ struct network_columns {
 };
 
 /// Adds the covering part: x columns (cost `x_cost` for free nodes), the
-/// coverage rows, for redundancy >= 2 the edge columns z with z <= x_a, z <=
+/// coverage rows, the count row x(free) >= min_chosen, for redundancy >= 2 the edge columns z with z <= x_a, z <=
 /// x_b, z >= x_a + x_b - 1, for redundancy k >= 3 the core columns d_v
 /// (binary: v has degree >= 2 in the network, so it stays after pruning)
 /// with d_v <= x_v, 2 d_v <= z(delta(v)) and z(delta(v)) <= 1 + (deg v - 1)
@@ -82,6 +83,11 @@ inline network_columns add_network(lp::problem_builder& build, const network_pro
     for (const auto& r : np.rows) {
         const int i = build.add_row(1.0, lp::inf);
         for (int v : r) build.add(i, c.x[v], 1.0);
+    }
+    if (np.min_chosen > 0) {
+        const int i = build.add_row(static_cast<double>(np.min_chosen), lp::inf);
+        for (int v = 0; v < np.nodes; ++v)
+            if (np.fixed.empty() || !np.fixed[v]) build.add(i, c.x[v], 1.0);
     }
     const int m = np.nodes;
     if (np.redundancy >= 2)
