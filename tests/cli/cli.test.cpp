@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../support/independent_checks.hpp"
 #include "../support/known_answers.hpp"
 #include "../support/run_process.hpp"
 
@@ -173,6 +174,34 @@ TEST_CASE("scanplan plan on the bundled scene writes a plan file of the spec") {
     CHECK(routes == 1);
     CHECK(candidates == 1);
     CHECK(plan["summary"]["tour_length"].get<double>() == doctest::Approx(summary["tour_length"].get<double>()));
+}
+
+TEST_CASE("scanplan plan --redundancy 3: the plan file's registration network is after-pruning-3-edge-connected") {
+    const std::string out = "/tmp/scanplan_cli_plan_r3.geojson";
+    std::remove(out.c_str());
+    const auto r = run_stdout("plan --redundancy 3 --json --quiet -o " + out);
+    REQUIRE(r.exit_code == 0);
+    const auto summary = nlohmann::json::parse(r.out);
+    CHECK(summary["redundancy"] == 3);
+    CHECK(summary["optimal"] == true);
+    std::ifstream in(out);
+    REQUIRE(in.good());
+    const auto plan = nlohmann::json::parse(in);
+    std::map<int, int> index; // standpoint id -> 0..
+    std::vector<std::pair<int, int>> links;
+    for (const auto& feature : plan["features"]) {
+        const auto& p = feature["properties"];
+        if (p["role"] != "registration") continue;
+        const int a = p["a"].get<int>(), b = p["b"].get<int>();
+        index.emplace(a, static_cast<int>(index.size()));
+        index.emplace(b, static_cast<int>(index.size()));
+        links.emplace_back(index[a], index[b]);
+    }
+    REQUIRE(!links.empty());
+    CHECK(scanplan::test_support::pruned_edge_connectivity(static_cast<int>(index.size()), links) >= 3);
+    const auto bad = run("plan --redundancy 0 --quiet");
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.out.find("redundancy must be at least 1") != std::string::npos);
 }
 
 TEST_CASE("scanplan plan --refine: standpoints off the grid within the radius, the grid tour in the summary") {
