@@ -123,14 +123,14 @@ inline std::vector<char> lone_standpoints(const geometry::scene_geometry& g, con
 /// candidates that alone cover everything, and the flow forbids them when a
 /// second node is chosen (it could not be reached).
 ///
-/// Redundancy 2 (bridge cuts, lazy in OneStep) has no compact form here:
-/// scan.export_redundancy. The registration flow is the paper's in both
+/// Redundancy 2 or more (bridge or core cuts, lazy in OneStep) has no
+/// compact form here: scan.export_redundancy. The registration flow is the paper's in both
 /// formulations, since the default one's vertex-cut separator is lazy.
 inline exported_model export_one_step_model(const geometry::scene_geometry& g, const plan_options& opt) {
     if (opt.redundancy != 1)
         throw invalid_argument("scan.export_redundancy",
                                "exported models support redundancy 1 only (redundancy " + std::to_string(opt.redundancy) +
-                                   " needs the lazy bridge cuts of scanplan's own solver)");
+                                   " needs the lazy bridge or core cuts of scanplan's own solver)");
     const int n = static_cast<int>(g.candidates.size());
     if (n == 0) throw invalid_argument("scan.export_empty", "the scene has no candidate standpoints; nothing to export");
     exported_model em;
