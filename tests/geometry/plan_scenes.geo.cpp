@@ -16,6 +16,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 using namespace scanplan;
@@ -88,8 +89,19 @@ void check_plan(const g::scene_geometry& geo, const scan::plan& p, int redundanc
     CHECK(p.tour_length == doctest::Approx(length).epsilon(1e-6));
 }
 
+/// Every method with each redundancy. LocalSearch and OneStep start from this
+/// TwoStep plan, as solve_plan runs them from their own: each is a valid plan
+/// and never worse than its start (fewer standpoints, or as many and a tour
+/// no longer). Compared with separate solve_plan runs instead, an unproven
+/// count could differ, since OneStep's own TwoStep has half the time.
 void check_methods(const std::string& name, double time_limit, std::initializer_list<int> redundancies) {
     const auto& geo = scene(name);
+    auto no_worse = [](const scan::plan& p, const scan::plan& start) {
+        CHECK(p.standpoints.size() <= start.standpoints.size());
+        if (p.standpoints.size() == start.standpoints.size()) CHECK(p.tour_length <= start.tour_length + 1e-6);
+        if (start.optimal) CHECK(p.standpoints.size() == start.standpoints.size());
+        if (p.optimal) CHECK(p.gap <= 1e-4);
+    };
     for (int k : redundancies) {
         CAPTURE(name);
         CAPTURE(k);
@@ -99,15 +111,14 @@ void check_methods(const std::string& name, double time_limit, std::initializer_
         const scan::plan two = scan::solve_plan(geo, opt);
         REQUIRE(!two.standpoints.empty());
         check_plan(geo, two, k, true);
-        for (const char* method : {"localsearch", "onestep", "ls+onestep"}) {
-            CAPTURE(method);
-            opt.method = method;
-            const scan::plan p = scan::solve_plan(geo, opt);
-            check_plan(geo, p, k, true);
-            if (two.optimal) CHECK(p.standpoints.size() == two.standpoints.size());
-            CHECK(p.standpoints.size() <= two.standpoints.size());
-            if (p.standpoints.size() == two.standpoints.size()) CHECK(p.tour_length <= two.tour_length + 1e-6);
-            if (p.optimal) CHECK(p.gap <= 1e-4);
+        const scan::plan ls = scan::solve_local_search(geo, opt, &two);
+        const scan::plan one = scan::solve_one_step(geo, opt, &two);
+        const scan::plan ls_one = scan::solve_one_step(geo, opt, &ls); // what ls+onestep runs
+        for (const auto& [method, p, start] : {std::tuple{"localsearch", &ls, &two}, std::tuple{"onestep", &one, &two},
+                                               std::tuple{"ls+onestep", &ls_one, &ls}}) {
+            CAPTURE(std::string(method));
+            check_plan(geo, *p, k, true);
+            no_worse(*p, *start);
         }
     }
 }
