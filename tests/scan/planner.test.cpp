@@ -271,6 +271,16 @@ TEST_CASE("a redundancy no set of standpoints reaches is reported infeasible, wi
         CHECK(p.standpoints.empty());
         CHECK(p.reason.find("after-pruning-4-edge-connected") != std::string::npos);
     }
+    // A k beyond any node's links (8 here) allows the same networks as 9: none; no huge coefficients either.
+    for (int huge : {9, 1000000}) {
+        CAPTURE(huge);
+        scan::plan_options opt;
+        opt.redundancy = huge;
+        const scan::plan p = scan::solve_plan(g, opt);
+        CHECK(p.status == termination::infeasible);
+        CHECK(p.redundancy == huge);
+        CHECK(p.reason.find("after-pruning-" + std::to_string(huge) + "-edge-connected") != std::string::npos);
+    }
     scan::plan_options opt;
     opt.redundancy = 0;
     CHECK_THROWS_AS(scan::solve_plan(g, opt), scanplan::invalid_argument);

@@ -76,7 +76,6 @@ inline window_result improve_window(const geometry::scene_geometry& g, const std
     const int m = static_cast<int>(cand.size());
     network_problem np;
     np.nodes = m;
-    np.redundancy = opt.redundancy;
     np.paper = opt.formulation == "paper";
     np.fixed.assign(m, 0);
     for (int i = 0; i < num_fixed; ++i) np.fixed[i] = 1;
@@ -95,6 +94,7 @@ inline window_result improve_window(const geometry::scene_geometry& g, const std
     for (const auto& e : g.registrability)
         if (local[e.p] >= 0 && local[e.q] >= 0)
             np.registration.emplace_back(std::min(local[e.p], local[e.q]), std::max(local[e.p], local[e.q]));
+    np.redundancy = capped_redundancy(opt.redundancy, m, np.registration);
     // Level 1: the fewest free standpoints.
     std::vector<int> start_window;
     for (int v : window) start_window.push_back(local[v]);

@@ -44,7 +44,7 @@ inline network_problem scene_network(const geometry::scene_geometry& g, const pl
     np.registration = registration_pairs(g);
     np.fixed.assign(np.nodes, 0);
     for (int f : g.fixed) np.fixed[f] = 1;
-    np.redundancy = opt.redundancy;
+    np.redundancy = capped_redundancy(opt.redundancy, np.nodes, np.registration);
     np.paper = opt.formulation == "paper";
     return np;
 }

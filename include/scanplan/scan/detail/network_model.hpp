@@ -39,6 +39,17 @@ struct network_problem {
     int min_chosen = 0;  ///< a valid lower bound on the chosen free nodes (a row when > 0), e.g. redundancy 1's
 };
 
+/// k of after-pruning-k-edge-connectivity with the same feasible networks
+/// but no coefficient beyond need: a core of two or more nodes needs k links
+/// at each, so every k above the most links of any node (plus one) allows
+/// only cores of one node, as that value does.
+inline int capped_redundancy(int k, int nodes, const std::vector<std::pair<int, int>>& registration) {
+    std::vector<int> links(static_cast<std::size_t>(std::max(nodes, 0)), 0);
+    for (auto [a, b] : registration) ++links[a], ++links[b];
+    const int most = links.empty() ? 0 : *std::max_element(links.begin(), links.end());
+    return std::max(1, std::min(k, most + 1));
+}
+
 /// One edge of the tour level (local ids; the depot is node `nodes`).
 struct tour_edge {
     int a = 0, b = 0;
