@@ -124,8 +124,9 @@ inline std::vector<char> lone_standpoints(const geometry::scene_geometry& g, con
 /// second node is chosen (it could not be reached).
 ///
 /// Redundancy 2 or more (bridge or core cuts, lazy in OneStep) has no
-/// compact form here: scan.export_redundancy. The registration flow is the paper's in both
-/// formulations, since the default one's vertex-cut separator is lazy.
+/// compact form here: scan.export_redundancy. The registration flow is the
+/// paper's in both formulations, since the default one's vertex-cut
+/// separator is lazy.
 inline exported_model export_one_step_model(const geometry::scene_geometry& g, const plan_options& opt) {
     if (opt.redundancy != 1)
         throw invalid_argument("scan.export_redundancy",

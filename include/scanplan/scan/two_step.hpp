@@ -75,7 +75,7 @@ inline level_result fewest_standpoints(const geometry::scene_geometry& g, const 
         if (r1.status == termination::infeasible) return r1;
         bound_nodes = r1.nodes;
         np.min_chosen = static_cast<int>(std::ceil(r1.bound - 1e-6));
-        opt.log(log_level::info, "redundancy " + std::to_string(np.redundancy) + ": at least " +
+        opt.log(log_level::info, "redundancy " + std::to_string(opt.redundancy) + ": at least " +
                                      std::to_string(np.min_chosen) + " free standpoints (redundancy 1's bound)");
         rest.time_limit_s = std::max(0.0, lim.time_limit_s - clock.elapsed_s());
     }

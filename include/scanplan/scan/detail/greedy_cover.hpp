@@ -180,9 +180,10 @@ inline std::vector<int> greedy_redundant_cover(const network_problem& np, std::s
     auto links_to = [&](int w, const std::vector<char>& side) {
         return static_cast<int>(std::count_if(adj[w].begin(), adj[w].end(), [&](int u) { return side[u] != 0; }));
     };
-    for (int round = 0; round < m; ++round) {
+    for (int round = 0;; ++round) {
         const auto cut = deficient_cut();
         if (!cut) break;
+        if (round == m) return {}; // m repairs and still a deficient cut
         const auto& [A, B] = *cut;
         int pick = -1, pick_links = 0;
         for (int w = 0; w < m; ++w) {
@@ -206,7 +207,6 @@ inline std::vector<int> greedy_redundant_cover(const network_problem& np, std::s
         if (p1 < 0) return {};
         on[p1] = on[p2] = 1;
     }
-    if (deficient_cut()) return {};
     std::vector<int> out;
     for (int v = 0; v < m; ++v)
         if (on[v]) out.push_back(v);

@@ -78,12 +78,12 @@ struct network_columns {
 };
 
 /// Adds the covering part: x columns (cost `x_cost` for free nodes), the
-/// coverage rows, the count row x(free) >= min_chosen, for redundancy >= 2 the edge columns z with z <= x_a, z <=
-/// x_b, z >= x_a + x_b - 1, for redundancy k >= 3 the core columns d_v
-/// (binary: v has degree >= 2 in the network, so it stays after pruning)
-/// with d_v <= x_v, 2 d_v <= z(delta(v)) and z(delta(v)) <= 1 + (deg v - 1)
-/// d_v, and in the paper formulation the flow columns and rows of its eqs.
-/// (5)-(8).
+/// coverage rows, the count row x(free) >= min_chosen, for redundancy >= 2
+/// the edge columns z with z <= x_a, z <= x_b, z >= x_a + x_b - 1, for
+/// redundancy k >= 3 the core columns d_v (binary: v has degree >= 2 in the
+/// network, so it stays after pruning) with d_v <= x_v, 2 d_v <= z(delta(v))
+/// and z(delta(v)) <= 1 + (deg v - 1) d_v, and in the paper formulation the
+/// flow columns and rows of its eqs. (5)-(8).
 inline network_columns add_network(lp::problem_builder& build, const network_problem& np, double x_cost) {
     network_columns c;
     for (int v = 0; v < np.nodes; ++v) {
