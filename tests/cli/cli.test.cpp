@@ -11,7 +11,6 @@
 #include "../support/run_process.hpp"
 
 #include <algorithm>
-#include <array>
 #include <cstdio>
 #include <cmath>
 #include <fstream>
@@ -33,6 +32,13 @@ run_result run(const std::string& arguments, bool with_stderr = true) {
 
 /// stdout only (for JSON).
 run_result run_stdout(const std::string& arguments) { return run(arguments, false); }
+
+/// A JSON file the program wrote (a plan), parsed; the test stops when it cannot be opened.
+nlohmann::json read_json_file(const std::string& path) {
+    std::ifstream in(path);
+    REQUIRE_MESSAGE(in.good(), "cannot open " << path);
+    return nlohmann::json::parse(in);
+}
 
 } // namespace
 
@@ -155,13 +161,7 @@ TEST_CASE("scanplan plan on the bundled scene writes a plan file of the spec") {
     CHECK(summary["method"] == "twostep");
     CHECK(summary["optimal"] == true);
     CHECK(summary["standpoints"].get<int>() >= 1);
-    FILE* f = std::fopen(out.c_str(), "r");
-    REQUIRE(f != nullptr);
-    std::string text;
-    std::array<char, 4096> buf{};
-    while (std::fgets(buf.data(), buf.size(), f)) text += buf.data();
-    std::fclose(f);
-    const auto plan = nlohmann::json::parse(text);
+    const auto plan = read_json_file(out);
     CHECK(plan["type"] == "FeatureCollection");
     int standpoints = 0, routes = 0, candidates = 0;
     for (const auto& feature : plan["features"]) {
@@ -184,9 +184,7 @@ TEST_CASE("scanplan plan --redundancy 3: the plan file's registration network is
     const auto summary = nlohmann::json::parse(r.out);
     CHECK(summary["redundancy"] == 3);
     CHECK(summary["optimal"] == true);
-    std::ifstream in(out);
-    REQUIRE(in.good());
-    const auto plan = nlohmann::json::parse(in);
+    const auto plan = read_json_file(out);
     std::map<int, int> index; // standpoint id -> 0..
     std::vector<std::pair<int, int>> links;
     for (const auto& feature : plan["features"]) {
@@ -213,9 +211,7 @@ TEST_CASE("scanplan plan --refine: standpoints off the grid within the radius, t
     REQUIRE(summary.contains("tour_length_grid"));
     const double grid_tour = summary["tour_length_grid"].get<double>(), tour = summary["tour_length"].get<double>();
     CHECK(tour <= grid_tour + 1e-9);
-    std::ifstream in(out);
-    REQUIRE(in);
-    const auto plan = nlohmann::json::parse(in);
+    const auto plan = read_json_file(out);
     const double grid = summary["parameters"]["grid_size"].get<double>();
     nlohmann::json candidates, first_position, route;
     std::map<int, nlohmann::json> position; // standpoint id -> where it stands
@@ -262,9 +258,7 @@ TEST_CASE("Ctrl-C during a long OneStep solve: a clean stop within a second and 
     CHECK(rc == 5);
     MESSAGE("stopped " << ms << " ms after SIGINT");
     CHECK(ms < 1500);
-    std::ifstream in(plan_path);
-    REQUIRE(in.good());
-    const auto plan = nlohmann::json::parse(in); // complete: it parses
+    const auto plan = read_json_file(plan_path); // complete: it parses
     const auto& summary = plan["summary"];
     CHECK(summary["optimal"] == false);
     CHECK(summary["status"] == "interrupted");
@@ -316,9 +310,7 @@ TEST_CASE("an infeasible scene is explained: conflict walls, components, and ove
     std::remove(path.c_str());
     const auto r = run_stdout("plan --min-wall-overlap 500 --min-floor-overlap 500 --quiet -o " + path);
     CHECK(r.exit_code == 3);
-    std::ifstream in(path);
-    REQUIRE(in.good());
-    const auto plan = nlohmann::json::parse(in);
+    const auto plan = read_json_file(path);
     const auto& s = plan["summary"];
     CHECK(s["status"] == "infeasible");
     CHECK_FALSE(s["reason"].get<std::string>().empty());

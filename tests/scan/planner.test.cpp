@@ -64,39 +64,6 @@ void check_valid_plan(const geometry::scene_geometry& g, const scan::plan& p, bo
     CHECK(p.tour_length == doctest::Approx(len));
 }
 
-/// Brute force: fewest connected covering sets, and among them the shortest closed tour.
-std::pair<int, double> brute_force(const geometry::scene_geometry& g) {
-    const int n = static_cast<int>(g.candidates.size());
-    int best_k = n + 1;
-    double best_tour = 1e18;
-    for (int mask = 1; mask < (1 << n); ++mask) {
-        std::vector<int> chosen;
-        for (int v = 0; v < n; ++v)
-            if (mask >> v & 1) chosen.push_back(v);
-        const int k = static_cast<int>(chosen.size());
-        if (k > best_k || !covers(g, chosen) || !connected(g, chosen)) continue;
-        double tour = 1e18;
-        std::vector<int> perm(chosen.begin() + 1, chosen.end());
-        std::sort(perm.begin(), perm.end());
-        do {
-            double len = 0;
-            int prev = chosen[0];
-            for (int v : perm) {
-                len += g.routes(prev, v);
-                prev = v;
-            }
-            len += g.routes(prev, chosen[0]);
-            tour = std::min(tour, len);
-        } while (std::next_permutation(perm.begin(), perm.end()));
-        if (k < best_k || tour < best_tour) {
-            if (k < best_k) best_tour = 1e18;
-            best_k = k;
-            best_tour = std::min(best_tour, tour);
-        }
-    }
-    return {best_k, best_tour};
-}
-
 /// Definition 1 of the paper, by enumeration: the standpoints of degree >= 2
 /// in the induced registration network induce a k-edge-connected graph
 /// (every node set of it, split from the rest, is crossed by >= k links).
@@ -123,9 +90,10 @@ bool after_pruning_k_edge_connected(const geometry::scene_geometry& g, const std
     return true;
 }
 
-/// Brute force with redundancy k: the fewest covering, connected, after-pruning-k-edge-connected
-/// standpoints and the shortest closed tour among such sets; {0, 0} when there is none.
-std::pair<int, double> brute_force_redundant(const geometry::scene_geometry& g, int k) {
+/// Brute force: the fewest covering, connected (and, with redundancy k >= 2,
+/// after-pruning-k-edge-connected) standpoints and the shortest closed tour
+/// among such sets; {0, 0} when there is none.
+std::pair<int, double> brute_force(const geometry::scene_geometry& g, int k = 1) {
     const int n = static_cast<int>(g.candidates.size());
     for (int count = 1; count <= n; ++count) {
         double best = 1e18;
@@ -207,7 +175,7 @@ TEST_CASE("redundancy 2 and 3 give the brute-force optimum of Definition 1 (TwoS
     int previous = 0;
     for (int k : {2, 3}) {
         CAPTURE(k);
-        const auto [count, tour] = brute_force_redundant(g, k);
+        const auto [count, tour] = brute_force(g, k);
         REQUIRE(count > 0);
         CHECK(count > previous); // brute force: 7 standpoints for k = 2, 9 for k = 3, so the k = 3 cuts bind
         previous = count;
@@ -260,7 +228,7 @@ TEST_CASE("a redundancy no set of standpoints reaches is reported infeasible, wi
     // The corners (3 links each) would have to hang on one neighbour each, and then no
     // 4-edge-connected core joins them (brute force).
     const auto g = grid_scene({{0}, {3}, {8}, {11}}, true);
-    CHECK(brute_force_redundant(g, 4).first == 0);
+    CHECK(brute_force(g, 4).first == 0);
     for (const char* formulation : {"default", "paper"}) {
         CAPTURE(formulation);
         scan::plan_options opt;
