@@ -76,7 +76,7 @@ inline bool export_models(const args& a, const std::string& scene_file, const ge
 
 /// The plan of --import-solution FILE (checked; see scan::plan_from_solution).
 inline scan::plan imported_plan(const args& a, const geometry::scene_geometry& g, const scan::plan_options& opt) {
-    const io::solver_solution s = io::read_solver_solution(*a.get("--import-solution"));
+    const lp::solver_solution s = io::read_solver_solution(*a.get("--import-solution"));
     return scan::plan_from_solution(g, opt, s);
 }
 

@@ -158,8 +158,7 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
     opt.method = method;
     opt.redundancy = g.parameters.redundancy;
     opt.closed_tour = g.parameters.tour != "open";
-    opt.lim.time_limit_s = time_limit;
-    opt.lim.stop = &stop;
+    opt.lim.time = budget::after_seconds(time_limit, &stop); // from here: the geometry is not counted
     if (!quiet) opt.log.sink = [](std::string_view line) { std::cerr << line << '\n'; };
     opt.seed = static_cast<unsigned>(seed);
     opt.formulation = formulation;
@@ -186,8 +185,7 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
     if (has_plan && a.has("--refine")) {
         refine::refine_options ro;
         ro.radius = refine_radius;
-        ro.stop = &stop;
-        ro.time_limit_s = time_limit; // a budget of its own, after the solve's
+        ro.time = budget::after_seconds(time_limit, &stop); // a budget of its own, after the solve's
         const auto r = refine::refine_plan(p, g, detail::registrability_flags(a, g.parameters), ro);
         if (!quiet)
             std::fprintf(stderr, "scanplan: refine: tour %.2f m on the grid -> %.2f m, %d of %zu standpoints moved (%d evaluations, %.2f s)\n",

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 
 namespace scanplan::cli {
 
@@ -38,8 +39,7 @@ inline void print_header(const std::string& path, const lp::lp_problem& problem,
 inline int solve_mip(const lp::lp_problem& problem, const std::string& path, const args& a,
                      const std::atomic<bool>& stop) {
     mip::mip_options opt;
-    opt.lim.time_limit_s = a.number("--time-limit", opt.lim.time_limit_s, true);
-    opt.lim.stop = &stop;
+    opt.lim.time = budget::after_seconds(a.number("--time-limit", std::numeric_limits<double>::infinity(), true), &stop);
     const bool json = a.has("--json");
     if (!a.has("--quiet"))
         opt.log.sink = [json](std::string_view line) { (json ? std::cerr : std::cout) << line << std::endl; };
@@ -85,8 +85,7 @@ inline int solve_command(int argc, char** argv, const std::atomic<bool>& stop) {
     lp::lp_problem problem = io::read_mps(path);
     if (problem.is_mip() && !a.has("--relax")) return solve_mip(problem, path, a, stop);
     lp::simplex_options opt;
-    opt.lim.time_limit_s = a.number("--time-limit", opt.lim.time_limit_s, true);
-    opt.lim.stop = &stop;
+    opt.lim.time = budget::after_seconds(a.number("--time-limit", std::numeric_limits<double>::infinity(), true), &stop);
     lp::simplex_solver solver(problem, opt);
     const termination t = solver.solve();
     const auto& st = solver.statistics();

@@ -13,6 +13,7 @@
 #include <atomic>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 
 namespace scanplan::cli {
 
@@ -32,8 +33,7 @@ inline int tsp_command(int argc, char** argv, const std::atomic<bool>& stop) {
     if (a.positional().size() != 1) throw args::usage(std::string("tsp needs exactly one file\n") + tsp_usage);
     const io::tsp_instance inst = io::read_tsplib(a.positional()[0]);
     graph::tsp_options opt;
-    opt.lim.time_limit_s = a.number("--time-limit", opt.lim.time_limit_s, true);
-    opt.lim.stop = &stop;
+    opt.lim.time = budget::after_seconds(a.number("--time-limit", std::numeric_limits<double>::infinity(), true), &stop);
     const bool json = a.has("--json");
     if (!a.has("--quiet"))
         opt.log.sink = [json](std::string_view line) { (json ? std::cerr : std::cout) << line << std::endl; };

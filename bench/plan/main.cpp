@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
             scanplan::scan::plan_options opt;
             opt.method = m;
             opt.closed_tour = g.parameters.tour != "open";
-            opt.lim.time_limit_s = time_limit;
+            opt.lim.time = scanplan::budget::after_seconds(time_limit);
             plans.push_back(scanplan::scan::solve_plan(g, opt));
         }
         std::printf("%-14s %6d", name.c_str(), n);
@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
         for (int k = 1; k <= max_redundancy; ++k) {
             scanplan::scan::plan_options opt;
             opt.method = "twostep";
-            opt.lim.time_limit_s = time_limit;
+            opt.lim.time = scanplan::budget::after_seconds(time_limit);
             opt.redundancy = k;
             const auto p = scanplan::scan::solve_plan(g, opt);
             rows.back().second.push_back(

@@ -107,13 +107,17 @@ void check_methods(const std::string& name, double time_limit, std::initializer_
         CAPTURE(k);
         scan::plan_options opt;
         opt.redundancy = k;
-        opt.lim.time_limit_s = time_limit;
-        const scan::plan two = scan::solve_plan(geo, opt);
+        const auto with_limit = [&] { // each solve its own time_limit seconds
+            scan::plan_options o = opt;
+            o.lim.time = budget::after_seconds(time_limit);
+            return o;
+        };
+        const scan::plan two = scan::solve_plan(geo, with_limit());
         REQUIRE(!two.standpoints.empty());
         check_plan(geo, two, k, true);
-        const scan::plan ls = scan::solve_local_search(geo, opt, &two);
-        const scan::plan one = scan::solve_one_step(geo, opt, &two);
-        const scan::plan ls_one = scan::solve_one_step(geo, opt, &ls); // what ls+onestep runs
+        const scan::plan ls = scan::solve_local_search(geo, with_limit(), &two);
+        const scan::plan one = scan::solve_one_step(geo, with_limit(), &two);
+        const scan::plan ls_one = scan::solve_one_step(geo, with_limit(), &ls); // what ls+onestep runs
         for (const auto& [method, p, start] : {std::tuple{"localsearch", &ls, &two}, std::tuple{"onestep", &one, &two},
                                                std::tuple{"ls+onestep", &ls_one, &ls}}) {
             CAPTURE(std::string(method));
@@ -133,8 +137,10 @@ TEST_CASE("the default and paper formulations agree on waterloo_c's fewest stand
     const auto& geo = scene("waterloo_c");
     scan::plan_options def, paper;
     paper.formulation = "paper";
-    def.lim.time_limit_s = paper.lim.time_limit_s = 60.0;
-    const scan::plan a = scan::solve_plan(geo, def), b = scan::solve_plan(geo, paper);
+    def.lim.time = budget::after_seconds(60.0);
+    const scan::plan a = scan::solve_plan(geo, def);
+    paper.lim.time = budget::after_seconds(60.0);
+    const scan::plan b = scan::solve_plan(geo, paper);
     REQUIRE(a.optimal);
     check_plan(geo, a, 1, true);
     check_plan(geo, b, 1, true);
@@ -150,10 +156,11 @@ TEST_CASE("open routes on waterloo_c: TwoStep and LocalSearch paths") {
     const auto& geo = scene("waterloo_c");
     scan::plan_options opt;
     opt.closed_tour = false;
-    opt.lim.time_limit_s = 30.0;
+    opt.lim.time = budget::after_seconds(30.0);
     const scan::plan two = scan::solve_plan(geo, opt);
     check_plan(geo, two, 1, false);
     opt.method = "localsearch";
+    opt.lim.time = budget::after_seconds(30.0);
     const scan::plan ls = scan::solve_plan(geo, opt);
     check_plan(geo, ls, 1, false);
     CHECK(ls.standpoints.size() <= two.standpoints.size());
@@ -227,13 +234,14 @@ TEST_CASE("observe_floor on small_office: the floor faces and the plans, checked
     CHECK(rows(whole) == rows(geo.floor_faces));
     // Plans with observe_floor see every sample, and need at least the wall-only plan's standpoints.
     scan::plan_options opt;
-    opt.lim.time_limit_s = 60;
+    opt.lim.time = budget::after_seconds(60);
     g::scene_geometry walls_only = geo;
     walls_only.floor_faces.clear();
     const scan::plan base = scan::solve_plan(walls_only, opt);
     for (const char* method : {"twostep", "onestep"}) {
         CAPTURE(method);
         opt.method = method;
+        opt.lim.time = budget::after_seconds(60);
         const scan::plan p = scan::solve_plan(geo, opt);
         check_plan(geo, p, 1, true);
         std::vector<char> on(geo.candidates.size(), 0);

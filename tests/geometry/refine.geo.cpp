@@ -183,7 +183,7 @@ void check_refined_scenes(std::initializer_list<const char*> names, double time_
         const auto desc = test::shipped_scene(name);
         const auto geo = g::compute_scene_geometry(desc);
         scan::plan_options o;
-        o.lim.time_limit_s = time_limit;
+        o.lim.time = budget::after_seconds(time_limit);
         scan::plan p = scan::solve_plan(geo, o);
         REQUIRE(!p.standpoints.empty());
         const double grid = p.tour_length;

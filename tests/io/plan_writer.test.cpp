@@ -512,6 +512,15 @@ TEST_CASE("plan SVG: numbered standpoints, route, dashed registration and a lege
         return std::stod(svg.substr(y + 4));
     };
     CHECK(y_of(3) < y_of(1));
+    CHECK(svg.find("plan from stage") == std::string::npos); // not an auto plan
+
+    scanplan::scan::plan from_auto = tiny_plan(); // auto's legend names the stage that produced the plan
+    from_auto.method = "auto";
+    from_auto.stage = "localsearch";
+    std::ostringstream a;
+    io::write_plan_svg(a, from_auto, g);
+    CHECK(a.str().find("method: auto") != std::string::npos);
+    CHECK(a.str().find("plan from stage: localsearch") != std::string::npos);
 
     scanplan::scan::plan inf;
     inf.method = "onestep";

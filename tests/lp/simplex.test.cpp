@@ -234,7 +234,7 @@ TEST_CASE("iteration and stop limits end a solve with a limit status") {
     CHECK(s.solve() == termination::iteration_limit);
     std::atomic<bool> stop{true};
     lp::simplex_options opt2;
-    opt2.lim.stop = &stop;
+    opt2.lim.time = budget::until_stopped(&stop);
     lp::simplex_solver s2(p, opt2);
     CHECK(s2.solve() == termination::interrupted);
 }

@@ -168,7 +168,7 @@ TEST_CASE("infeasible MIPs, starts and limits") {
     {
         std::atomic<bool> stop{true};
         mip::mip_options o;
-        o.lim.stop = &stop;
+        o.lim.time = budget::until_stopped(&stop);
         mip::branch_and_cut<> bc(p, o);
         CHECK(bc.solve() == termination::interrupted);
     }

@@ -228,7 +228,7 @@ TEST_CASE("the outcome keeps why the search stopped apart from what it proved an
     {
         std::atomic<bool> stop{true};
         mip::mip_options o2;
-        o2.lim.stop = &stop;
+        o2.lim.time = budget::until_stopped(&stop);
         mip::branch_and_cut<> bc(cycle_stable_set({1, 2, 3}, true), o2);
         CHECK(bc.solve() == termination::interrupted);
         CHECK(bc.outcome().stopped == mip::stop_reason::interrupted);

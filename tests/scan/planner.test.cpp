@@ -358,6 +358,45 @@ TEST_CASE("dominance presolve keeps the optimum: a candidate that sees less than
     CHECK(scan::solve_plan(g, paper).standpoints.size() == p.standpoints.size());
 }
 
+TEST_CASE("a plan through dominated candidates, each replaced by its kept dominator, stays feasible and no larger") {
+    // Brute force over every subset of 12 candidates on random instances: what TwoStep does to a
+    // start plan (LocalSearch's, say) that uses candidates the presolve dropped.
+    std::mt19937 rng(777);
+    int replaced_plans = 0;
+    for (int instance = 0; instance < 20; ++instance) {
+        std::vector<std::vector<int>> rows;
+        for (int r = 0; r < 3 + static_cast<int>(rng() % 6); ++r) {
+            std::vector<int> row;
+            for (int v = 0; v < 12; ++v)
+                if (rng() % 3 == 0) row.push_back(v);
+            if (row.empty()) row.push_back(static_cast<int>(rng() % 12));
+            rows.push_back(row);
+        }
+        const auto g = grid_scene(rows, instance % 2 == 0);
+        std::vector<int> dominator;
+        const std::vector<char> dropped = scan::detail::dominated_candidates(
+            12, scan::detail::reduced_coverage(g), scan::detail::registration_pairs(g), g.fixed, &dominator);
+        for (int v = 0; v < 12; ++v) CHECK((dominator[v] >= 0) == (dropped[v] != 0));
+        for (unsigned mask = 1; mask < (1u << 12); ++mask) {
+            std::vector<int> plan;
+            for (int v = 0; v < 12; ++v)
+                if (mask >> v & 1u) plan.push_back(v);
+            if (!covers(g, plan) || !connected(g, plan)) continue;
+            std::vector<int> mapped;
+            for (int v : plan) {
+                const int w = scan::detail::kept_replacement(v, dominator);
+                CHECK_FALSE(dropped[w]);
+                if (std::find(mapped.begin(), mapped.end(), w) == mapped.end()) mapped.push_back(w);
+            }
+            if (mapped != plan) ++replaced_plans;
+            CHECK(mapped.size() <= plan.size());
+            CHECK(covers(g, mapped));
+            CHECK(connected(g, mapped));
+        }
+    }
+    CHECK(replaced_plans > 0); // the instances do exercise the replacement
+}
+
 TEST_CASE("TwoStep's count equals brute force on random covering instances (dominance presolve, vertex cuts)") {
     std::mt19937 rng(12345);
     for (int instance = 0; instance < 25; ++instance) {
@@ -385,14 +424,19 @@ TEST_CASE("TwoStep's count equals brute force on random covering instances (domi
 
 namespace {
 
-/// The `auto` plan's stage reports: TwoStep, LocalSearch, OneStep in turn, and
-/// exactly one of them (the one named by plan::stage) produced the plan.
+/// The `auto` plan's stage reports: TwoStep, LocalSearch, then (while the
+/// count is unproven) TwoStep again and, when it found fewer standpoints,
+/// LocalSearch, then OneStep; exactly one of them (named by plan::stage)
+/// produced the plan.
 void check_stages(const scan::plan& p) {
     CHECK(p.method == "auto");
-    REQUIRE(p.stages.size() == 3);
+    REQUIRE(p.stages.size() >= 3);
+    REQUIRE(p.stages.size() <= 5);
     CHECK(p.stages[0].name == "twostep");
     CHECK(p.stages[1].name == "localsearch");
-    CHECK(p.stages[2].name == "onestep");
+    CHECK(p.stages.back().name == "onestep");
+    if (p.stages.size() >= 4) CHECK(p.stages[2].name == "twostep");
+    if (p.stages.size() == 5) CHECK(p.stages[3].name == "localsearch");
     int produced = 0;
     for (const auto& st : p.stages) {
         if (!st.produced) continue;
@@ -482,12 +526,12 @@ TEST_CASE("auto gives the brute-force optimum on the grid scenes, proven, never 
             CHECK(p.bound_standpoints >= k - 0.5);
             CHECK(p.bound_tour_length <= tour + 1e-9); // a lower bound
             if (k >= 2) { // proven by OneStep, which ran
-                CHECK(p.stages[2].ran);
+                CHECK(p.stages.back().ran);
                 CHECK(p.bound_tour_length == doctest::Approx(tour));
             } else { // a single standpoint: nothing left to prove after TwoStep
                 CHECK(p.stage == "twostep");
                 CHECK_FALSE(p.stages[1].ran);
-                CHECK_FALSE(p.stages[2].ran);
+                CHECK_FALSE(p.stages.back().ran);
             }
             for (const char* alone : {"twostep", "localsearch"}) {
                 CAPTURE(alone);
@@ -505,18 +549,64 @@ TEST_CASE("auto with a limit too short for the later stages returns TwoStep's pl
     const auto g = grid_scene({{0}, {3}, {8}, {11}, {5, 6}}, false);
     scan::plan_options opt;
     opt.method = "auto";
-    opt.lim.time_limit_s = 0.0;
+    opt.lim.time = budget::after_seconds(0.0);
     const scan::plan p = scan::solve_plan(g, opt);
     REQUIRE_FALSE(p.standpoints.empty());
     check_valid_plan(g, p);
     check_stages(p);
     CHECK(p.stage == "twostep");
     CHECK(p.stages[0].produced);
-    CHECK(p.stages[1].note == "no time left");
-    CHECK(p.stages[2].note == "no time left");
+    for (std::size_t k = 1; k < p.stages.size(); ++k) CHECK(p.stages[k].note == "no time left");
     CHECK(p.status == termination::time_limit);
     CHECK_FALSE(p.optimal);
     CHECK(p.bound_tour_length == 0.0); // TwoStep's tour bounds only its own standpoints' tours
+}
+
+TEST_CASE("auto searches the count again, from the best plan so far, while TwoStep's count is unproven") {
+    // One branch-and-cut node per search (limits::node_limit holds in every stage): find a random
+    // instance whose count one node does not prove, so that auto must run its second count search.
+    std::mt19937 rng(4242);
+    for (int instance = 0; instance < 200; ++instance) {
+        std::vector<std::vector<int>> rows;
+        for (int r = 0; r < 6 + static_cast<int>(rng() % 6); ++r) {
+            std::vector<int> row;
+            for (int v = 0; v < 12; ++v)
+                if (rng() % 4 == 0) row.push_back(v);
+            if (row.empty()) row.push_back(static_cast<int>(rng() % 12));
+            rows.push_back(row);
+        }
+        const auto g = grid_scene(rows, instance % 2 == 0);
+        scan::plan_options two;
+        two.lim.node_limit = 1;
+        const scan::plan first = scan::solve_plan(g, two);
+        if (first.standpoints.empty() || first.bound_standpoints >= first.standpoints.size() - 0.5) continue;
+        CAPTURE(instance);
+        scan::plan_options opt = two;
+        opt.method = "auto";
+        std::vector<std::string> log;
+        opt.log.sink = [&](std::string_view line) { log.emplace_back(line); };
+        const scan::plan p = scan::solve_plan(g, opt);
+        REQUIRE_FALSE(p.standpoints.empty());
+        check_valid_plan(g, p);
+        check_stages(p);
+        REQUIRE(p.stages.size() >= 4);
+        CHECK(p.stages[2].name == "twostep");
+        CHECK(p.stages[2].ran);
+        CHECK(std::any_of(log.begin(), log.end(), [](const std::string& l) {
+            return l.rfind("auto: stage twostep started from ", 0) == 0; // the second search names its start
+        }));
+        CHECK(p.standpoints.size() <= first.standpoints.size());
+        const auto [k, tour] = brute_force(g);
+        CHECK(static_cast<int>(p.standpoints.size()) >= k);
+        CHECK(p.bound_standpoints <= k + 1e-6); // a bound, never above the optimum
+        if (p.stages.size() == 5) { // LocalSearch again only after the count search found fewer standpoints
+            int before = p.stages[0].standpoints;
+            if (p.stages[1].ran) before = std::min(before, p.stages[1].standpoints);
+            CHECK(p.stages[2].standpoints < before);
+        }
+        return;
+    }
+    FAIL("no instance left TwoStep's count unproven after one node");
 }
 
 TEST_CASE("auto stopped (the stop flag) in any stage returns the best plan so far") {
@@ -529,7 +619,7 @@ TEST_CASE("auto stopped (the stop flag) in any stage returns the best plan so fa
         std::atomic<bool> stop{false};
         scan::plan_options opt;
         opt.method = "auto";
-        opt.lim.stop = &stop;
+        opt.lim.time = budget::until_stopped(&stop);
         const std::string ready = std::string("auto: stage ") + stage + " started";
         opt.log.sink = [&](std::string_view line) { // what the CLI's SIGINT handler does, as the stage starts
             if (line.rfind(ready, 0) == 0) stop = true;
@@ -540,16 +630,17 @@ TEST_CASE("auto stopped (the stop flag) in any stage returns the best plan so fa
         check_stages(p);
         CHECK(p.status == termination::interrupted);
         CHECK_FALSE(p.optimal);
-        const int at = std::string(stage) == "twostep" ? 0 : std::string(stage) == "localsearch" ? 1 : 2;
+        const std::size_t at = std::string(stage) == "twostep" ? 0 : std::string(stage) == "localsearch" ? 1 : p.stages.size() - 1;
         if (at > 0) CHECK(p.standpoints.size() == reference.standpoints.size()); // TwoStep finished: its proven count
+        CHECK(p.stages[at].name == stage);
         CHECK(p.stages[at].ran);
         CHECK(p.stages[at].status == termination::interrupted);
-        for (int later = at + 1; later < 3; ++later) {
+        for (std::size_t later = at + 1; later < p.stages.size(); ++later) {
             CHECK_FALSE(p.stages[later].ran);
             CHECK(p.stages[later].note.find("stopped") != std::string::npos);
+            CHECK_FALSE(p.stages[later].produced); // the plan is this or an earlier stage's
         }
-        // The plan is this or an earlier stage's, never worse than TwoStep's when TwoStep finished.
-        for (int later = at + 1; later < 3; ++later) CHECK(p.stage != p.stages[later].name);
+        // Never worse than TwoStep's when TwoStep finished.
         if (at > 0) CHECK(p.tour_length <= reference.tour_length + 1e-9);
     }
 }
@@ -569,8 +660,8 @@ TEST_CASE("auto skips OneStep beyond its 700 candidates and keeps LocalSearch's 
     check_stages(p);
     CHECK(p.stages[0].ran);
     CHECK(p.stages[1].ran);
-    CHECK_FALSE(p.stages[2].ran);
-    CHECK(p.stages[2].note.find("700") != std::string::npos);
+    CHECK_FALSE(p.stages.back().ran);
+    CHECK(p.stages.back().note.find("700") != std::string::npos);
     CHECK(p.status == termination::feasible); // LocalSearch finished; no tour proof without OneStep
     CHECK_FALSE(p.optimal);
     CHECK(p.bound_tour_length == 0.0);

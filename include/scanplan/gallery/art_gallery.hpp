@@ -37,8 +37,8 @@ struct art_gallery_options {
     double max_range = std::numeric_limits<double>::infinity();
     int range_polygon_sides = 64;
     bool greedy_start = true;             ///< greedy cover as first incumbent (its witnesses seed the model)
-    limits lim{};                         ///< time limit and stop flag for the whole solve
-    mip::mip_options mip{};               ///< branch-and-cut settings (time limit and stop flag come from lim)
+    limits lim{};                         ///< the whole solve's limits (time budget, nodes, gaps)
+    mip::mip_options mip{};               ///< branch-and-cut settings (its limits are taken from lim)
 };
 
 struct art_gallery_result {
@@ -308,7 +308,7 @@ art_gallery_visibility(const geometry::polygon& P, const std::vector<geometry::p
 /// final guards therefore see P exactly, and the optimum is over the
 /// candidate set (vertex guards by default).
 inline art_gallery_result solve_art_gallery(const geometry::polygon& P, const art_gallery_options& opt = {}) {
-    deadline clock(opt.lim);
+    const stopwatch clock;
     art_gallery_result res;
     if (P.outer.size() < 3) throw invalid_argument("gallery.bad_polygon", "solve_art_gallery: outer ring has < 3 vertices");
     if (!(opt.max_range > 0)) throw invalid_argument("gallery.bad_range", "solve_art_gallery: max_range must be > 0");
@@ -359,7 +359,7 @@ inline art_gallery_result solve_art_gallery(const geometry::polygon& P, const ar
             fresh.push_back(static_cast<int>(rows.size()));
             add_row(detail::interior_point(c));
         }
-        if (!opt.greedy_start || clock.time_up() || clock.stop_requested()) break;
+        if (!opt.greedy_start || opt.lim.time.exhausted()) break;
         std::vector<int> score(static_cast<std::size_t>(n), 0);
         for (int r : fresh)
             for (int g : rows[r]) ++score[g];
@@ -385,8 +385,7 @@ inline art_gallery_result solve_art_gallery(const geometry::polygon& P, const ar
     }
 
     mip::mip_options mo = opt.mip;
-    mo.lim.time_limit_s = std::max(0.0, opt.lim.time_limit_s - clock.elapsed_s());
-    mo.lim.stop = opt.lim.stop;
+    mo.lim = opt.lim;
     mip::branch_and_cut<> bc(std::move(prob), mo);
     bc.add_separator(sep);
     if (!start.empty()) bc.add_start(start);

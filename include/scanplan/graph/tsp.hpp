@@ -73,7 +73,7 @@ struct edge_pricer {
 /// distances make the pruning one unit stronger; any non-negative costs work).
 template <class Distance>
 tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
-    deadline clock(opt.lim);
+    const stopwatch clock;
     tsp_result res;
     if (n < 3) {
         res.tour.resize(static_cast<std::size_t>(std::max(n, 0)));
@@ -133,8 +133,7 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
         for (;;) {
             // cut loop
             for (;;) {
-                lp.options().lim.time_limit_s = std::max(0.0, opt.lim.time_limit_s - clock.elapsed_s());
-                lp.options().lim.stop = opt.lim.stop;
+                lp.options().lim.time = opt.lim.time;
                 const termination t = lp.solve();
                 if (t != termination::optimal) {
                     res.status = is_limit(t) ? t : termination::numerical_error;
@@ -201,7 +200,6 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
         }
         mip::mip_options mo = opt.mip;
         mo.lim = opt.lim;
-        mo.lim.time_limit_s = std::max(0.0, opt.lim.time_limit_s - clock.elapsed_s());
         mo.log = opt.log;
         mo.gomory_cuts = false; // subtour cuts carry the bound; Gomory rows on 0/1 tours add little
         mip::branch_and_cut<> bc(q, mo);

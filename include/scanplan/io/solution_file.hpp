@@ -3,6 +3,7 @@
 #pragma once
 
 #include "../core/error.hpp"
+#include "../lp/solver_solution.hpp"
 
 #include <cctype>
 #include <charconv>
@@ -32,16 +33,7 @@
 
 namespace scanplan::io {
 
-struct solver_solution {
-    std::string format;                 ///< "cbc" or "highs"
-    std::string status;                 ///< the solver's status text, as written
-    bool optimal = false;               ///< the solver reports a proven optimum
-    bool has_solution = false;          ///< column values are a solution (not infeasible, not "no integer solution")
-    double objective = std::nan("");
-    std::unordered_map<std::string, double> values; ///< by column name
-    std::unordered_map<std::string, std::size_t> line_of; ///< line of each column's value (1-based)
-    std::string file;
-};
+using lp::solver_solution; // plain data in lp/, so that scan/ reads solutions without io/
 
 namespace detail {
 
@@ -72,6 +64,21 @@ inline std::string lower_case(std::string s) {
 } // namespace detail
 
 /// Parses a CBC or HiGHS solution file's text (detected by its first line).
+namespace detail {
+
+/// What the status text says beyond optimal: a proof of infeasibility ("infeasible", but
+/// not "no integer solution found"), or the limit a solution stopped at (time, nodes).
+inline void classify_status(solver_solution& s) {
+    const std::string st = lower_case(s.status);
+    s.proved_infeasible = !s.has_solution && st.find("infeasible") != std::string::npos && st.find("no integer") == std::string::npos;
+    s.stopped_by = s.optimal                            ? termination::optimal
+                   : st.find("time") != std::string::npos ? termination::time_limit
+                   : st.find("node") != std::string::npos ? termination::node_limit
+                                                          : termination::feasible;
+}
+
+} // namespace detail
+
 inline solver_solution parse_solver_solution(const std::string& text, const std::string& file = "<string>") {
     solver_solution s;
     s.file = file;
@@ -131,6 +138,7 @@ inline solver_solution parse_solver_solution(const std::string& text, const std:
         }
         s.has_solution = feasible && columns;
         if (s.optimal && !columns) fail(lines.size() - 1, "no '# Columns' section");
+        detail::classify_status(s);
         return s;
     }
 
@@ -159,6 +167,7 @@ inline solver_solution parse_solver_solution(const std::string& text, const std:
             fail(i, "expected '<index> <name> <value> [<reduced cost>]'");
         set_value(i, f[1], v);
     }
+    detail::classify_status(s);
     return s;
 }
 

@@ -349,12 +349,13 @@ public:
     // ---- solve ------------------------------------------------------------------
 
     termination solve() {
-        deadline clock(opt_.lim);
+        const stopwatch clock;
+        const budget time = opt_.lim.time;
         stats_ = {};
         work_cost_ = cost_;
         perturbed_ = false;
         try {
-            status_ = run(clock);
+            status_ = run(time);
         } catch (const singular_basis&) {
             status_ = termination::numerical_error;
             need_refactor_ = true;
@@ -587,15 +588,15 @@ private:
         return moved;
     }
 
-    termination limit_reached(const deadline& clock) const {
+    termination limit_reached(const budget& time) const {
         if (stats_.iterations >= opt_.lim.iteration_limit) return termination::iteration_limit;
-        if (clock.stop_requested()) return termination::interrupted;
-        if (clock.time_up()) return termination::time_limit; // every iteration: one can take seconds on large LPs
+        if (time.stop_requested()) return termination::interrupted;
+        if (time.expired()) return termination::time_limit; // every iteration: one can take seconds on large LPs
         return termination::not_solved;
     }
 
     // ---- driver -------------------------------------------------------------------
-    termination run(const deadline& clock) {
+    termination run(const budget& time) {
         for (int j = 0; j < n_ + m_; ++j) // crossed bounds: infeasible before any pivot
             if (lo_[j] > up_[j] + opt_.tol.primal_feasibility) return termination::infeasible;
         if (need_refactor_ || !factor_.valid() || factor_.size() != m_) refactor();
@@ -617,9 +618,9 @@ private:
             }
             termination t;
             if (df && !pf && opt_.algorithm != simplex_algorithm::primal)
-                t = dual(clock);
+                t = dual(time);
             else
-                t = primal(clock);
+                t = primal(time);
             if (t != termination::optimal) {
                 if (t == termination::infeasible || t == termination::unbounded || is_limit(t)) {
                     compute_duals(work_cost_);
@@ -634,7 +635,7 @@ private:
     }
 
     // ---- primal simplex (phase 1: minimize the sum of infeasibilities) -------------
-    termination primal(const deadline& clock) {
+    termination primal(const budget& time) {
         std::fill(devex_.begin(), devex_.end(), 1.0);
         dse_valid_ = false;
         const double ptol = opt_.tol.primal_feasibility;
@@ -643,7 +644,7 @@ private:
         bool verified = false;
         int degenerate_run = 0;
         for (;;) {
-            if (auto t = limit_reached(clock); t != termination::not_solved) return t;
+            if (auto t = limit_reached(time); t != termination::not_solved) return t;
             if (factor_.updates() >= opt_.refactor_interval) {
                 refactor();
                 compute_primal();
@@ -810,7 +811,7 @@ private:
     }
 
     // ---- dual simplex with dual steepest edge and a bound-flipping ratio test ------
-    termination dual(const deadline& clock) {
+    termination dual(const budget& time) {
         if (!dse_valid_ || static_cast<int>(dse_.size()) != m_) dse_.assign(m_, 1.0);
         dse_valid_ = true;
         const double dtol = opt_.tol.dual_feasibility, pivtol = opt_.tol.pivot;
@@ -824,7 +825,7 @@ private:
         std::vector<int> touched;           // the columns arow holds this iteration
         std::vector<char> in_row(n_, 0);
         for (;;) {
-            if (auto t = limit_reached(clock); t != termination::not_solved) return t;
+            if (auto t = limit_reached(time); t != termination::not_solved) return t;
             if (factor_.updates() >= opt_.refactor_interval) {
                 refactor();
                 compute_primal();

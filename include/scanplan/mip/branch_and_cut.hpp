@@ -109,7 +109,7 @@ public:
     }
 
     termination solve() {
-        clock_ = deadline(opt_.lim);
+        clock_ = stopwatch{};
         stats_ = {};
         run();
         stats_.seconds = clock_.elapsed_s();
@@ -165,8 +165,8 @@ private:
     bool is_integral_value(double v) const { return std::abs(v - std::round(v)) <= opt_.tol.integrality; }
 
     termination limit_status() const {
-        if (clock_.stop_requested()) return termination::interrupted;
-        if (clock_.time_up()) return termination::time_limit;
+        if (opt_.lim.time.stop_requested()) return termination::interrupted;
+        if (opt_.lim.time.expired()) return termination::time_limit;
         if (stats_.nodes >= opt_.lim.node_limit) return termination::node_limit;
         return termination::not_solved;
     }
@@ -217,8 +217,7 @@ private:
     // ---------------------------------------------------------------- LP control
     termination solve_lp(std::int64_t iteration_cap = std::numeric_limits<std::int64_t>::max()) {
         auto& l = lp_->options().lim;
-        l.stop = opt_.lim.stop;
-        l.time_limit_s = std::max(0.0, opt_.lim.time_limit_s - clock_.elapsed_s());
+        l.time = opt_.lim.time;
         l.iteration_limit = iteration_cap;
         termination t = lp_->solve();
         stats_.lp_iterations += lp_->iterations();
@@ -298,7 +297,7 @@ private:
             if (run_heuristics(nd) && z >= cutoff()) return node_result::pruned;
             const branch_choice bc = reliability_branching(*lp_, domain_, pseudocosts_, x_, is_int_, z, cutoff(), opt_,
                                                            stats_, lp_solver());
-            if (bc.stopped || clock_.stop_requested() || clock_.time_up()) return node_result::stopped;
+            if (bc.stopped || opt_.lim.time.exhausted()) return node_result::stopped;
             if (bc.infeasible) return node_result::pruned;
             if (bc.fixed_col >= 0) { // one side is infeasible: tighten and resolve this node
                 nd.changes.push_back({bc.fixed_col, bc.fix_lo, bc.fix_up});
@@ -455,7 +454,7 @@ private:
     bool unproven_ = false;
     bool lp_unbounded_ = false;
 
-    deadline clock_{};
+    stopwatch clock_{};
     termination status_ = termination::not_solved;
     mip_statistics stats_{};
     search_log log_;

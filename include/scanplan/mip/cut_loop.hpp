@@ -37,7 +37,7 @@ public:
     /// opt.node_cut_rounds elsewhere, fewer on tailing off). Stops early once the LP reaches
     /// `cutoff`. `sense` and `clock` only serve the root's detail log.
     template <class SolveLp>
-    node_lp_point solve(Lp& lp, int depth, double cutoff, SolveLp&& solve_lp, double sense, const deadline& clock) {
+    node_lp_point solve(Lp& lp, int depth, double cutoff, SolveLp&& solve_lp, double sense, const stopwatch& clock) {
         const int max_rounds = depth == 0 ? opt_.root_cut_rounds : opt_.node_cut_rounds;
         int rounds = 0, stall = 0;
         double last_z = -lp::inf;

@@ -9,6 +9,7 @@
 #include <scanplan/geometry/registrability.hpp>
 #include <scanplan/geometry/routing.hpp>
 #include <scanplan/geometry/visibility.hpp>
+#include <scanplan/core/budget.hpp>
 #include <scanplan/scan/plan.hpp>
 
 #include <algorithm>
@@ -28,8 +29,7 @@ struct refine_options {
     int passes = 2;            ///< sweeps along the route
     int evaluations = 40;      ///< objective evaluations per standpoint and sweep
     double min_gain = 1e-6;    ///< [m] a move must shorten the tour by more than this
-    double time_limit_s = std::numeric_limits<double>::infinity();
-    const std::atomic<bool>* stop = nullptr;
+    budget time{};             ///< deadline and stop flag (core/budget.hpp), checked before each standpoint's move
 };
 
 struct refine_report {
@@ -272,9 +272,7 @@ private:
 template <geometry::registrability_metric Metric>
 refine_report refine_plan(scan::plan& p, const geometry::scene_geometry& g, const Metric& metric,
                           const refine_options& opt = {}) {
-    using clock = std::chrono::steady_clock;
-    const auto start = clock::now();
-    auto elapsed = [&] { return std::chrono::duration<double>(clock::now() - start).count(); };
+    const stopwatch clock;
     refine_report report;
     report.tour_before = report.tour_after = p.tour_length;
     if (p.standpoints.empty() || g.routes.size() != g.candidates.size() || g.routes.distance.empty()) return report;
@@ -283,7 +281,7 @@ refine_report refine_plan(scan::plan& p, const geometry::scene_geometry& g, cons
     for (int pass = 0; pass < opt.passes; ++pass) {
         bool moved = false;
         for (std::size_t k = 0; k < r.size(); ++k) {
-            if ((opt.stop && opt.stop->load()) || elapsed() > opt.time_limit_s) break;
+            if (opt.time.exhausted()) break;
             moved = r.improve(k) || moved;
         }
         if (!moved) break;
@@ -295,7 +293,7 @@ refine_report refine_plan(scan::plan& p, const geometry::scene_geometry& g, cons
     report.tour_before = before;
     report.tour_after = p.tour_length;
     for (char m : p.refined->moved) report.moved += m;
-    report.seconds = elapsed();
+    report.seconds = clock.elapsed_s();
     return report;
 }
 

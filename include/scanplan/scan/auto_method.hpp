@@ -1,5 +1,5 @@
-// The `auto` method: TwoStep, then LocalSearch from its plan, then OneStep from
-// the best plan so far, in one time limit; the best plan and the best proven bounds.
+// The `auto` method: TwoStep, LocalSearch from its plan, the count searched again while
+// it is unproven, then OneStep, in one time budget; the best plan and the best proven bounds.
 #pragma once
 
 #include "local_search.hpp"
@@ -17,18 +17,18 @@
 
 namespace scanplan::scan {
 
-/// The most of the time limit that TwoStep may use in `auto`. It binds only
-/// when TwoStep's count is not proven sooner; whatever TwoStep leaves goes to
-/// LocalSearch (which stops when its passes are done), and whatever
-/// LocalSearch leaves goes to OneStep. Half, as LocalSearch alone gives its
-/// TwoStep start: where the count is not proven, LocalSearch's windows lower
-/// it about as well as more TwoStep time does (bench/plan at 60 s, one run on
-/// a loaded machine: TwoStep with 48 s found 38 standpoints on bavaria_block,
-/// and LocalSearch then had too little time; TwoStep's 30 s and LocalSearch
-/// found 37, as TwoStep with all 60 s; on mlstruct_302 45 against TwoStep's
-/// 46. In another run TwoStep alone found 35 there and half + LocalSearch 36:
-/// docs/planning.md).
+/// The most of the time limit that the first TwoStep may use in `auto`. It
+/// binds only when TwoStep's count is not proven sooner: TwoStep proven in
+/// 0.2 s leaves the rest to the later stages.
 inline constexpr double auto_two_step_time_share = 0.5;
+
+/// Where the count is still unproven after LocalSearch, the share of the time
+/// left that `auto` gives a second count search (TwoStep from the best plan so
+/// far, its MIP start); the rest goes to LocalSearch from a smaller plan and to
+/// OneStep. The count is the first objective: a plan with one standpoint more
+/// is worse whatever its tour, and OneStep proves nothing while the count is
+/// unproven (it gives a tour bound only).
+inline constexpr double auto_count_time_share = 0.85;
 
 namespace detail {
 
@@ -56,15 +56,19 @@ inline std::string plan_text(const plan& p) {
 
 } // namespace detail
 
-/// `auto`: TwoStep (at most auto_two_step_time_share of the limit), then
-/// LocalSearch from TwoStep's plan with the time left, then OneStep with the
-/// best plan so far as its MIP start and the time left; each stage is given
-/// what the earlier ones did not use. A stage is skipped when no time is left,
-/// after Ctrl-C (opt.lim.stop), when there is no plan of two or more
-/// standpoints to improve, and OneStep beyond max_onestep_candidates; a later
-/// stage that throws is recorded (stage_report::note) and its plan ignored.
-/// The result is the best plan of any stage (better_plan; ties keep the
-/// earlier stage's), with:
+/// `auto`: the stages below in one time budget (opt.lim.time), each given
+/// what the earlier ones did not use:
+/// 1. TwoStep, with at most auto_two_step_time_share of the budget;
+/// 2. LocalSearch from TwoStep's plan (it stops when its passes are done);
+/// 3. only while the count is unproven: TwoStep again, from the best plan so
+///    far (its MIP start) with auto_count_time_share of what is left, and
+/// 4. when that finds fewer standpoints, LocalSearch from its plan;
+/// 5. OneStep with the best plan so far as its MIP start.
+/// A stage is skipped when no time is left, after Ctrl-C (the budget's stop
+/// flag), when there is no plan of two or more standpoints to improve, and
+/// OneStep beyond max_onestep_candidates; a later stage that throws is
+/// recorded (stage_report::note) and its plan ignored. The result is the best
+/// plan of any stage (better_plan; ties keep the earlier stage's), with:
 /// - bound_standpoints: the largest count bound of any stage (TwoStep's level 1);
 /// - bound_tour_length: OneStep's bound, a lower bound on the tour of every
 ///   plan with at most its start's standpoints (TwoStep's and LocalSearch's
@@ -79,9 +83,8 @@ inline std::string plan_text(const plan& p) {
 /// - stage and stages: which stage produced the plan, and per stage what it ran.
 inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& opt) {
     detail::check_local_search_options(opt); // bad options are refused before any stage runs
-    const deadline clock(opt.lim);
-    const double limit = opt.lim.time_limit_s;
-    const auto left = [&] { return std::max(0.0, limit - clock.elapsed_s()); }; // infinity stays infinity
+    const stopwatch clock;
+    const budget& time = opt.lim.time;
     const int n = static_cast<int>(g.candidates.size());
 
     std::vector<stage_report> stages;
@@ -91,6 +94,7 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
     bool limited = false;          // a stage stopped at its time limit, or was skipped for lack of time
     double count_bound = 0.0, tour_bound = 0.0;
     bool tour_proven = false;
+    const auto count_proven = [&] { return count_bound >= static_cast<double>(best.standpoints.size()) - 0.5; };
 
     auto skip = [&](const char* name, std::string why) {
         stage_report r;
@@ -99,46 +103,79 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
         opt.log(log_level::info, std::string("auto: stage ") + name + " skipped: " + r.note);
         stages.push_back(std::move(r));
     };
-    auto record = [&](stage_report r, const plan& p, double t0) {
-        r.ran = true;
-        r.seconds = clock.elapsed_s() - t0;
-        r.status = p.status;
-        r.standpoints = p.status == termination::infeasible ? 0 : static_cast<int>(p.standpoints.size());
-        r.tour_length = r.standpoints ? p.tour_length : 0.0;
-        if (p.status == termination::time_limit) limited = true;
-        nodes += p.nodes;
-        count_bound = std::max(count_bound, p.bound_standpoints);
-        stages.push_back(std::move(r));
-    };
-    auto start_stage = [&](const char* name, double budget, const std::string& from) {
-        stage_report r;
-        r.name = name;
-        r.time_limit_s = budget;
-        opt.log(log_level::info, std::string("auto: stage ") + name + " started" + from + " (time limit " +
-                                     detail::seconds_text(budget) + ")");
-        return r;
-    };
     /// Why a later stage cannot run now, or "" when it can.
     auto cannot_run = [&]() -> std::string {
-        if (clock.stop_requested()) return "stopped (Ctrl-C) before it started";
+        if (time.stop_requested()) return "stopped (Ctrl-C) before it started";
         if (best.standpoints.size() < 2) return best.standpoints.empty() ? "no plan to start from" : "a plan of one standpoint: nothing to improve";
-        if (left() <= 0.0) {
+        if (time.expired()) {
             limited = true;
             return "no time left";
         }
         return {};
+    };
+    /// Runs a later stage with budget `b` from the best plan so far; a stage
+    /// that throws is recorded and the plan so far kept. True when its plan
+    /// became the best.
+    auto run_stage = [&](const char* name, const budget& b, auto&& solve) {
+        stage_report r;
+        r.name = name;
+        r.time_limit_s = b.remaining_s();
+        const std::string from = stages[static_cast<std::size_t>(best_stage)].name;
+        opt.log(log_level::info, std::string("auto: stage ") + name + " started from " + from + "'s plan (" +
+                                     detail::plan_text(best) + ") (time limit " + detail::seconds_text(r.time_limit_s) + ")");
+        plan_options o = opt;
+        o.lim.time = b;
+        const double t0 = clock.elapsed_s();
+        try {
+            const plan p = solve(o);
+            r.ran = true;
+            r.seconds = clock.elapsed_s() - t0;
+            r.status = p.status;
+            r.standpoints = p.status == termination::infeasible ? 0 : static_cast<int>(p.standpoints.size());
+            r.tour_length = r.standpoints ? p.tour_length : 0.0;
+            if (p.status == termination::time_limit) limited = true;
+            nodes += p.nodes;
+            count_bound = std::max(count_bound, p.bound_standpoints);
+            stages.push_back(std::move(r));
+            if (std::string(name) == "onestep") {
+                // Valid for every plan with at most best's standpoints (the start's), so for the plan returned.
+                tour_bound = p.bound_tour_length;
+                tour_proven = p.optimal;
+            }
+            if (!detail::better_plan(p, best)) return false;
+            best = p;
+            best_stage = static_cast<int>(stages.size()) - 1;
+            return true;
+        } catch (const std::exception& e) {
+            r.ran = true;
+            r.seconds = clock.elapsed_s() - t0;
+            r.status = termination::numerical_error;
+            r.note = std::string("failed: ") + e.what();
+            opt.log(log_level::info, std::string("auto: stage ") + name + " " + r.note + "; the plan so far is kept");
+            stages.push_back(std::move(r));
+            return false;
+        }
     };
 
     // Stage 1: TwoStep, the fewest standpoints and the exact tour over them.
     {
         plan_options o = opt;
         o.method = "twostep";
-        o.lim.time_limit_s = std::isfinite(limit) ? auto_two_step_time_share * limit : limit;
-        stage_report r = start_stage("twostep", o.lim.time_limit_s, "");
-        const double t0 = clock.elapsed_s();
+        o.lim.time = time.share(auto_two_step_time_share);
+        stage_report r;
+        r.name = "twostep";
+        r.time_limit_s = o.lim.time.remaining_s();
+        opt.log(log_level::info, "auto: stage twostep started (time limit " + detail::seconds_text(r.time_limit_s) + ")");
         plan two = solve_two_step(g, o);
-        record(std::move(r), two, t0);
+        r.ran = true;
+        r.seconds = clock.elapsed_s();
+        r.status = two.status;
+        r.standpoints = two.status == termination::infeasible ? 0 : static_cast<int>(two.standpoints.size());
+        r.tour_length = r.standpoints ? two.tour_length : 0.0;
+        nodes += two.nodes;
+        count_bound = two.bound_standpoints;
         if (is_limit(two.status) && two.status != termination::interrupted) limited = true;
+        stages.push_back(std::move(r));
         if (two.status == termination::infeasible || two.standpoints.empty()) {
             two.method = "auto";
             two.stage = "twostep";
@@ -154,63 +191,51 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
         best_stage = 0;
     }
 
+    const auto local_search = [&](const plan_options& o) {
+        plan_options l = o;
+        l.method = "localsearch";
+        return solve_local_search(g, l, &best);
+    };
     // Stage 2: LocalSearch from TwoStep's plan.
-    if (std::string why = cannot_run(); !why.empty()) {
-        skip("localsearch", why);
-    } else {
-        plan_options o = opt;
-        o.method = "localsearch";
-        o.lim.time_limit_s = left();
-        stage_report r = start_stage("localsearch", o.lim.time_limit_s, " from twostep's plan (" + detail::plan_text(best) + ")");
-        const double t0 = clock.elapsed_s();
-        try {
-            const plan ls = solve_local_search(g, o, &best);
-            record(std::move(r), ls, t0);
-            if (detail::better_plan(ls, best)) best = ls, best_stage = static_cast<int>(stages.size()) - 1;
-        } catch (const std::exception& e) {
-            r.ran = true;
-            r.seconds = clock.elapsed_s() - t0;
-            r.status = termination::numerical_error;
-            r.note = std::string("failed: ") + e.what();
-            opt.log(log_level::info, "auto: stage localsearch " + r.note + "; the plan so far is kept");
-            stages.push_back(std::move(r));
+    if (std::string why = cannot_run(); !why.empty()) skip("localsearch", why);
+    else run_stage("localsearch", time, local_search);
+
+    // Stages 3 and 4, while the count is unproven: the count first, from the best plan so far.
+    if (!count_proven()) {
+        if (std::string why = cannot_run(); !why.empty()) {
+            skip("twostep", why);
+        } else {
+            const std::size_t before = best.standpoints.size();
+            const bool improved = run_stage("twostep", time.share(auto_count_time_share), [&](const plan_options& o) {
+                plan_options t = o;
+                t.method = "twostep";
+                return solve_two_step(g, t, &best);
+            });
+            if (improved && best.standpoints.size() < before) {
+                if (std::string why2 = cannot_run(); !why2.empty()) skip("localsearch", why2);
+                else run_stage("localsearch", time, local_search);
+            }
         }
     }
 
-    // Stage 3: OneStep from the best plan so far: its tour bound, and the proof.
+    // Stage 5: OneStep from the best plan so far: its tour bound, and the proof.
     std::string why = cannot_run();
     if (why.empty() && n > max_onestep_candidates)
         why = std::to_string(n) + " candidates; OneStep is limited to " + std::to_string(max_onestep_candidates);
     if (!why.empty()) {
         skip("onestep", why);
     } else {
-        plan_options o = opt;
-        o.method = "onestep";
-        o.lim.time_limit_s = left();
-        const std::string from = stages[static_cast<std::size_t>(best_stage)].name;
-        stage_report r = start_stage("onestep", o.lim.time_limit_s, " from " + from + "'s plan (" + detail::plan_text(best) + ")");
-        const double t0 = clock.elapsed_s();
-        try {
-            const plan one = solve_one_step(g, o, &best);
-            record(std::move(r), one, t0);
-            // Valid for every plan with at most best's standpoints (the start's), so for the plan returned.
-            tour_bound = one.bound_tour_length;
-            tour_proven = one.optimal;
-            if (detail::better_plan(one, best)) best = one, best_stage = static_cast<int>(stages.size()) - 1;
-        } catch (const std::exception& e) {
-            r.ran = true;
-            r.seconds = clock.elapsed_s() - t0;
-            r.status = termination::numerical_error;
-            r.note = std::string("failed: ") + e.what();
-            opt.log(log_level::info, "auto: stage onestep " + r.note + "; the plan so far is kept");
-            stages.push_back(std::move(r));
-        }
+        run_stage("onestep", time, [&](const plan_options& o) {
+            plan_options t = o;
+            t.method = "onestep";
+            return solve_one_step(g, t, &best);
+        });
     }
 
     plan out = std::move(best);
     stages[static_cast<std::size_t>(best_stage)].produced = true;
     const int count = static_cast<int>(out.standpoints.size());
-    const bool count_proven = count_bound >= count - 0.5;
+    const bool count_done = count_bound >= count - 0.5;
     tour_proven = tour_proven || out.tour_length <= tour_bound * (1.0 + 1e-9) || out.tour_length == 0.0;
     out.method = "auto";
     out.stage = stages[static_cast<std::size_t>(best_stage)].name;
@@ -218,14 +243,14 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
     out.nodes = nodes;
     out.bound_standpoints = count_bound;
     out.bound_tour_length = tour_bound;
-    out.optimal = count_proven && tour_proven;
-    out.status = out.optimal               ? termination::optimal
-                 : clock.stop_requested() ? termination::interrupted
-                 : limited                ? termination::time_limit
-                                          : termination::feasible;
-    out.gap = out.optimal     ? 0.0
-              : !count_proven ? std::max(0.0, count - count_bound) / std::max(1, count)
-                              : std::max(0.0, out.tour_length - tour_bound) / std::max(1.0, out.tour_length);
+    out.optimal = count_done && tour_proven;
+    out.status = out.optimal              ? termination::optimal
+                 : time.stop_requested() ? termination::interrupted
+                 : limited               ? termination::time_limit
+                                         : termination::feasible;
+    out.gap = out.optimal    ? 0.0
+              : !count_done ? std::max(0.0, count - count_bound) / std::max(1, count)
+                            : std::max(0.0, out.tour_length - tour_bound) / std::max(1.0, out.tour_length);
     out.time_s = clock.elapsed_s();
     opt.log(log_level::info, "auto: plan from " + out.stage + ": " + detail::plan_text(out) + ", " +
                                  std::string(to_string(out.status)));

@@ -3,8 +3,8 @@
 #pragma once
 
 #include "../core/error.hpp"
+#include "../lp/solver_solution.hpp"
 #include "../geometry/scene_geometry.hpp"
-#include "../io/solution_file.hpp"
 #include "detail/coverage_rows.hpp"
 #include "detail/plan_assembly.hpp"
 #include "export_model.hpp"
@@ -46,7 +46,7 @@ inline std::optional<int> whole_number(std::string_view s) {
 /// Violations throw parse_error `solution.inconsistent` naming the file and,
 /// where one value is at fault, its line. A solver that reports no solution
 /// (infeasible) gives an infeasible plan.
-inline plan plan_from_solution(const geometry::scene_geometry& g, const plan_options& opt, const io::solver_solution& s) {
+inline plan plan_from_solution(const geometry::scene_geometry& g, const plan_options& opt, const lp::solver_solution& s) {
     if (opt.redundancy != 1)
         throw invalid_argument("scan.export_redundancy", "imported solutions support redundancy 1 only");
     const int n = static_cast<int>(g.candidates.size());
@@ -59,8 +59,7 @@ inline plan plan_from_solution(const geometry::scene_geometry& g, const plan_opt
         throw parse_error("solution.inconsistent", s.file, line, why);
     };
     if (!s.has_solution) {
-        const std::string st = io::detail::lower_case(s.status);
-        if (st.find("infeasible") != std::string::npos && st.find("no integer") == std::string::npos) {
+        if (s.proved_infeasible) {
             out.status = termination::infeasible;
             out.reason = "the solver (" + s.format + ") reported the exported model infeasible: '" + s.status + "'";
             return out;
@@ -198,12 +197,8 @@ inline plan plan_from_solution(const geometry::scene_geometry& g, const plan_opt
                     std::to_string(static_cast<long long>(free_count)) + " + " + std::to_string(out.tour_length) + " = " +
                     std::to_string(expected) + " (W = " + std::to_string(W) +
                     "; was the model exported from this scene with the same flags?)");
-    const std::string st = io::detail::lower_case(s.status);
     out.optimal = s.optimal;
-    out.status = s.optimal                             ? termination::optimal
-                 : st.find("time") != std::string::npos ? termination::time_limit
-                 : st.find("node") != std::string::npos ? termination::node_limit
-                                                        : termination::feasible;
+    out.status = s.stopped_by;
     if (s.optimal) {
         out.bound_standpoints = static_cast<double>(chosen.size());
         out.bound_tour_length = out.tour_length;

@@ -186,7 +186,7 @@ inline void check_local_search_options(const plan_options& opt) {
 /// bound_standpoints the start's, no tour bound.
 inline plan solve_local_search(const geometry::scene_geometry& g, const plan_options& opt, const plan* start = nullptr) {
     detail::check_local_search_options(opt);
-    deadline clock(opt.lim);
+    const stopwatch clock;
     plan out = start ? *start : solve_two_step(g, detail::time_share(opt, 0.5));
     out.method = "localsearch";
     if (out.standpoints.size() < 2 || out.status == termination::infeasible) {
@@ -204,7 +204,7 @@ inline plan solve_local_search(const geometry::scene_geometry& g, const plan_opt
         std::vector<int> order = route;
         std::shuffle(order.begin(), order.end(), rng);
         for (int s : order) {
-            if (clock.time_up() || clock.stop_requested()) {
+            if (opt.lim.time.exhausted()) {
                 stopped = true;
                 break;
             }
@@ -214,9 +214,7 @@ inline plan solve_local_search(const geometry::scene_geometry& g, const plan_opt
             int lo = pos - half, hi = pos + half;
             if (hi - lo + 1 > len - 1 && opt.closed_tour) { lo = pos, hi = pos + std::max(0, len - 3); }
             if (!opt.closed_tour) lo = std::max(lo, 0), hi = std::min(hi, len - 1);
-            limits lim = opt.lim;
-            lim.time_limit_s = std::max(0.0, opt.lim.time_limit_s - clock.elapsed_s());
-            const detail::window_result w = detail::improve_window(g, coverage, opt, route, lo, hi, lim);
+            const detail::window_result w = detail::improve_window(g, coverage, opt, route, lo, hi, opt.lim);
             out.nodes += w.nodes;
             if (!w.improved) continue;
             ++improvements;
@@ -236,7 +234,7 @@ inline plan solve_local_search(const geometry::scene_geometry& g, const plan_opt
     detail::set_route(out, g, route);
     opt.log(log_level::info, "local search: " + std::to_string(improvements) + " improving steps, route " +
                                  std::to_string(initial) + " m -> " + std::to_string(out.tour_length) + " m");
-    out.status = stopped ? (clock.stop_requested() ? termination::interrupted : termination::time_limit)
+    out.status = stopped ? (opt.lim.time.stop_requested() ? termination::interrupted : termination::time_limit)
                          : termination::feasible; // the search finished; the plan is not proven optimal
     out.optimal = false;
     out.bound_tour_length = 0.0;

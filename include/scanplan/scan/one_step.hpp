@@ -37,7 +37,7 @@ inline constexpr int max_onestep_candidates = 700;
 /// one TwoStep runs first, with half the time limit.
 inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options& opt, const plan* start = nullptr) {
     detail::check_plan_options(opt);
-    deadline clock(opt.lim);
+    const stopwatch clock;
     const int n = static_cast<int>(g.candidates.size());
     if (n > max_onestep_candidates)
         throw invalid_argument("scan.too_large", "onestep puts every candidate pair in the LP and is limited to " +
@@ -67,7 +67,7 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
     }
     const double ub = first.tour_length + 1e-7 * std::max(1.0, first.tour_length);
     limits group_lim = opt.lim;
-    group_lim.time_limit_s = std::max(0.0, group_tour_time_share * (opt.lim.time_limit_s - clock.elapsed_s()));
+    group_lim.time = opt.lim.time.share(group_tour_time_share);
     const double route_bound = bounds ? bounds->group_tour(group_tour_groups, group_lim) : 0.0;
     std::vector<char> in_start(n, 0);
     for (int v : first.standpoints) in_start[v] = 1;
@@ -83,7 +83,7 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
     const bool two_node_tour = opt.closed_tour && z1 == 2; // else every step is taken at most once
     long pairs = 0;
     // Ctrl-C is honoured here too: the loop over every pair takes a second on the large scenes.
-    auto stop_requested = [&] { return opt.lim.stop && opt.lim.stop->load(std::memory_order_relaxed); };
+    auto stop_requested = [&] { return opt.lim.time.stop_requested(); };
     for (int a = 0; a < n && !stop_requested(); ++a)
         for (int b = a + 1; b < n; ++b) {
             const double c = g.routes(a, b);
@@ -112,9 +112,7 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
         for (int a = 0; a < n; ++a) tp.edges.push_back({a, n, 0.0, 0.0, 1.0});
     std::vector<int> cycle = first.standpoints;
     if (tp.depot) cycle.insert(cycle.begin(), n);
-    limits lim = opt.lim;
-    lim.time_limit_s = std::max(0.0, opt.lim.time_limit_s - clock.elapsed_s());
-    const detail::level_result r = detail::solve_tour_level(np, tp, cycle, {lim, opt.log, opt.seed});
+    const detail::level_result r = detail::solve_tour_level(np, tp, cycle, {opt.lim, opt.log, opt.seed});
     out.nodes += r.nodes;
     if (r.has_solution) {
         std::vector<int> order = r.order;

@@ -17,16 +17,14 @@ namespace scanplan::scan {
 /// optimum as OneStep, often sooner). The time limit covers both;
 /// LocalSearch (with its TwoStep start) has at most half of it.
 inline plan solve_ls_one_step(const geometry::scene_geometry& g, const plan_options& opt) {
-    deadline clock(opt.lim);
+    const stopwatch clock;
     const plan ls = solve_local_search(g, detail::time_share(opt, 0.5));
     if (ls.standpoints.size() <= 1 || ls.status == termination::infeasible) {
         plan out = ls;
         out.method = "ls+onestep";
         return out;
     }
-    plan_options rest = opt;
-    rest.lim.time_limit_s = std::max(0.0, opt.lim.time_limit_s - clock.elapsed_s());
-    plan out = solve_one_step(g, rest, &ls);
+    plan out = solve_one_step(g, opt, &ls);
     out.method = "ls+onestep";
     out.nodes += ls.nodes;
     out.time_s = clock.elapsed_s();

@@ -29,10 +29,10 @@ inline void check_plan_options(const plan_options& opt) {
         throw invalid_argument("scan.formulation", "unknown formulation '" + opt.formulation + "' (default or paper)");
 }
 
-/// `opt` with `share` of its time limit: for a start plan (TwoStep before
-/// OneStep or LocalSearch) that must leave time to improve on it.
+/// `opt` with `share` of the time it has left: for a start plan (TwoStep
+/// before OneStep or LocalSearch) that must leave time to improve on it.
 inline plan_options time_share(plan_options opt, double share) {
-    if (std::isfinite(opt.lim.time_limit_s)) opt.lim.time_limit_s *= share;
+    opt.lim.time = opt.lim.time.share(share);
     return opt;
 }
 
@@ -66,22 +66,21 @@ inline level_result fewest_standpoints(const geometry::scene_geometry& g, const 
     limits rest = lim;
     long long bound_nodes = 0; // the redundancy-1 bound's
     if (!np.paper && np.redundancy >= 2) {
-        const deadline clock(lim);
         plan_options connected = opt;
         connected.redundancy = 1;
         limits first = lim;
-        if (std::isfinite(first.time_limit_s)) first.time_limit_s *= connected_bound_time_share;
+        first.time = lim.time.share(connected_bound_time_share);
         const level_result r1 = fewest_standpoints(g, connected, {}, first);
         if (r1.status == termination::infeasible) return r1;
         bound_nodes = r1.nodes;
         np.min_chosen = static_cast<int>(std::ceil(r1.bound - 1e-6));
         opt.log(log_level::info, "redundancy " + std::to_string(opt.redundancy) + ": at least " +
                                      std::to_string(np.min_chosen) + " free standpoints (redundancy 1's bound)");
-        rest.time_limit_s = std::max(0.0, lim.time_limit_s - clock.elapsed_s());
     }
     mip::heuristic h;
+    std::vector<int> dominator; // of each dropped candidate (redundancy 1, default formulation)
     if (!np.paper && np.redundancy == 1) {
-        np.banned = dominated_candidates(np.nodes, np.rows, np.registration, g.fixed);
+        np.banned = dominated_candidates(np.nodes, np.rows, np.registration, g.fixed, &dominator);
         np.rows = reduced_rows(std::move(np.rows), np.banned);
         std::vector<std::pair<int, int>> kept;
         for (auto [a, b] : np.registration)
@@ -92,8 +91,13 @@ inline level_result fewest_standpoints(const geometry::scene_geometry& g, const 
                                      " candidates dominated, " + std::to_string(np.rows.size()) + " coverage rows");
         h = greedy_cover_heuristic(np, np.nodes);
     }
-    std::vector<int> s = start;
-    if (!np.banned.empty() && std::any_of(s.begin(), s.end(), [&](int v) { return np.banned[v] != 0; })) s.clear();
+    // A start through dropped candidates: each replaced by the kept one that dominates it, which
+    // keeps every row covered and the network connected (dominance.hpp), with no more standpoints.
+    std::vector<int> s;
+    for (int v : start) {
+        const int w = dominator.empty() ? v : kept_replacement(v, dominator);
+        if (std::find(s.begin(), s.end(), w) == s.end()) s.push_back(w);
+    }
     if (s.empty()) { // a greedy plan as the first incumbent (the driver checks it against every constraint)
         const std::vector<double> ones(static_cast<std::size_t>(np.nodes), 1.0);
         s = np.redundancy >= 2 ? greedy_redundant_cover(np, ones) : greedy_cover(np, ones);
@@ -112,10 +116,12 @@ inline level_result fewest_standpoints(const geometry::scene_geometry& g, const 
 /// paper formulation: single-commodity flow), with redundancy 2 also edge
 /// variables and the paper's bridge cuts (eq. 15), with redundancy k >= 3
 /// edge and core variables and core cuts (network_separators). Level 2: the exact
-/// shortest closed (or open) tour over the chosen standpoints.
-inline plan solve_two_step(const geometry::scene_geometry& g, const plan_options& opt) {
+/// shortest closed (or open) tour over the chosen standpoints. `start` (a plan
+/// of the same scene) is level 1's MIP start, its dominated candidates
+/// replaced by the ones that dominate them; without one, a greedy cover.
+inline plan solve_two_step(const geometry::scene_geometry& g, const plan_options& opt, const plan* start = nullptr) {
     detail::check_plan_options(opt);
-    deadline clock(opt.lim);
+    const stopwatch clock;
     plan out;
     out.method = "twostep";
     out.closed_tour = opt.closed_tour;
@@ -126,7 +132,7 @@ inline plan solve_two_step(const geometry::scene_geometry& g, const plan_options
         out.reason = "the scene has no candidate standpoints";
         return out;
     }
-    const detail::level_result l1 = detail::fewest_standpoints(g, opt, {}, opt.lim);
+    const detail::level_result l1 = detail::fewest_standpoints(g, opt, start ? start->standpoints : std::vector<int>{}, opt.lim);
     out.nodes += l1.nodes;
     out.bound_standpoints = l1.bound;
     if (!l1.has_solution) {
@@ -161,7 +167,6 @@ inline plan solve_two_step(const geometry::scene_geometry& g, const plan_options
             }
     graph::tsp_options to;
     to.lim = opt.lim;
-    to.lim.time_limit_s = std::max(0.0, opt.lim.time_limit_s - clock.elapsed_s());
     to.log = opt.log;
     const graph::tsp_result r = graph::solve_tsp(cities, d, to);
     out.nodes += r.nodes;

@@ -15,10 +15,12 @@ namespace scanplan::scan::detail {
 /// network connected (p's neighbours are q's), and never adds a standpoint;
 /// dominance is transitive, so dropping every dominated candidate (ties: the
 /// higher id) keeps an optimal plan. Valid for redundancy 1 only. Fixed
-/// candidates are never dropped. Returns dropped[v] = 1 for dropped v.
+/// candidates are never dropped. Returns dropped[v] = 1 for dropped v; with
+/// `dominator`, also (*dominator)[v] = the q that dominates a dropped v (-1
+/// for a kept one); follow it to a kept candidate with kept_replacement.
 inline std::vector<char> dominated_candidates(int n, const std::vector<std::vector<int>>& rows,
                                               const std::vector<std::pair<int, int>>& edges,
-                                              const std::vector<int>& fixed) {
+                                              const std::vector<int>& fixed, std::vector<int>* dominator = nullptr) {
     using word = std::uint64_t;
     const std::size_t row_words = (rows.size() + 63) / 64, node_words = (static_cast<std::size_t>(n) + 63) / 64;
     std::vector<word> row_bits(static_cast<std::size_t>(n) * row_words, 0), nbr_bits(static_cast<std::size_t>(n) * node_words, 0);
@@ -43,6 +45,7 @@ inline std::vector<char> dominated_candidates(int n, const std::vector<std::vect
     };
     auto equal = [](const word* a, const word* b, std::size_t words) { return std::equal(a, a + words, b); };
     std::vector<char> is_fixed(n, 0), dropped(n, 0);
+    if (dominator) dominator->assign(static_cast<std::size_t>(n), -1);
     for (int f : fixed) is_fixed[f] = 1;
     for (int p = 0; p < n; ++p) {
         if (is_fixed[p]) continue;
@@ -56,10 +59,18 @@ inline std::vector<char> dominated_candidates(int n, const std::vector<std::vect
             const bool mutual = equal(rp, rq, row_words) && equal(np, nq, node_words);
             if (mutual && q > p && !is_fixed[p]) continue;
             dropped[p] = 1;
+            if (dominator) (*dominator)[p] = q;
             break;
         }
     }
     return dropped;
+}
+
+/// The kept candidate that replaces v: v itself when kept, else the end of
+/// its chain of dominators (acyclic: strict dominance, ties broken by id).
+inline int kept_replacement(int v, const std::vector<int>& dominator) {
+    for (std::size_t steps = 0; dominator[v] >= 0 && steps <= dominator.size(); ++steps) v = dominator[v];
+    return v;
 }
 
 } // namespace scanplan::scan::detail

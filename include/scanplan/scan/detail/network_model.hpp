@@ -444,7 +444,7 @@ inline tour_model build_tour_level(const network_problem& np, const tour_problem
 /// else at the first chosen tour node.
 inline level_result solve_tour_level(const network_problem& np, const tour_problem& tp,
                                      const std::vector<int>& start_cycle, const level_options& o) {
-    if (o.lim.stop && o.lim.stop->load(std::memory_order_relaxed)) { // before a second of model building
+    if (o.lim.time.stop_requested()) { // before a second of model building
         level_result stopped;
         stopped.status = termination::interrupted;
         return stopped;

@@ -93,7 +93,6 @@ public:
                 for (int q : groups_[a]) diameter[a] = std::max(diameter[a], d_[index(r, q)]);
         std::vector<double> sorted = diameter;
         std::sort(sorted.begin(), sorted.end());
-        const deadline clock(lim);
         for (double quantile : {0.25, 0.5, 0.75, 1.0}) {
             const double widest = sorted[std::min<std::size_t>(g - 1, static_cast<std::size_t>(quantile * (g - 1)))];
             int a0 = -1, b0 = -1;
@@ -128,10 +127,9 @@ public:
             };
             graph::tsp_options o;
             o.lim = lim;
-            o.lim.time_limit_s = std::max(0.0, lim.time_limit_s - clock.elapsed_s());
             const graph::tsp_result r = graph::solve_tsp(cities, dist, o);
             best = std::max(best, r.status == termination::optimal ? r.length : r.bound);
-            if (clock.time_up() || clock.stop_requested()) break;
+            if (lim.time.exhausted()) break;
         }
         return best;
     }
