@@ -7,6 +7,7 @@
 #include "../lp/lp_problem.hpp"
 #include "detail/coverage_rows.hpp"
 #include "detail/network_model.hpp"
+#include "detail/tour_level.hpp"
 #include "detail/plan_assembly.hpp"
 #include "plan.hpp"
 #include "plan_options.hpp"

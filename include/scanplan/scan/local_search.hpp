@@ -1,9 +1,12 @@
-// LocalSearch (the paper's Algorithm 1) and LS+OneStep: re-optimize a few
-// consecutive standpoints of a plan at a time with the OneStep model.
+// LocalSearch (the paper's Algorithm 1): re-optimize a few consecutive standpoints of
+// a plan at a time with the OneStep model over a window (cover and tour levels).
 #pragma once
 
-#include "one_step.hpp"
-#include "two_step.hpp"
+#include "detail/cover_level.hpp"
+#include "detail/planning_kit.hpp"
+#include "detail/tour_level.hpp"
+#include "plan.hpp"
+#include "plan_options.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -187,7 +190,7 @@ inline void check_local_search_options(const plan_options& opt) {
 inline plan solve_local_search(const geometry::scene_geometry& g, const plan_options& opt, const plan* start = nullptr) {
     detail::check_local_search_options(opt);
     const stopwatch clock;
-    plan out = start ? *start : solve_two_step(g, detail::time_share(opt, 0.5));
+    plan out = start ? *start : detail::fewest_then_shortest_tour(g, detail::time_share(opt, 0.5), nullptr);
     out.method = "localsearch";
     if (out.standpoints.size() < 2 || out.status == termination::infeasible) {
         out.time_s = clock.elapsed_s();

@@ -2,8 +2,11 @@
 // standpoints, then the shortest geodesic tour over every candidate pair.
 #pragma once
 
+#include "detail/planning_kit.hpp"
 #include "detail/tour_bounds.hpp"
-#include "two_step.hpp"
+#include "detail/tour_level.hpp"
+#include "plan.hpp"
+#include "plan_options.hpp"
 
 #include <algorithm>
 #include <optional>
@@ -43,7 +46,7 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
         throw invalid_argument("scan.too_large", "onestep puts every candidate pair in the LP and is limited to " +
                                                      std::to_string(max_onestep_candidates) + " candidates; this scene has " +
                                                      std::to_string(n) + " (use --method localsearch or a coarser --grid-size)");
-    plan first = start ? *start : solve_two_step(g, detail::time_share(opt, 0.5));
+    plan first = start ? *start : detail::fewest_then_shortest_tour(g, detail::time_share(opt, 0.5), nullptr);
     plan out = first;
     out.method = "onestep";
     if (first.standpoints.size() <= 1 || first.status == termination::infeasible) {

@@ -2,9 +2,9 @@
 // with vertex-cut inequalities x(C) >= x_i + x_j - 1 over node variables only.
 #pragma once
 
-#include "../../core/tolerances.hpp"
-#include "../../graph/algorithms.hpp"
-#include "../../mip/separator.hpp"
+#include "../core/tolerances.hpp"
+#include "algorithms.hpp"
+#include "../mip/separator.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-namespace scanplan::scan::detail {
+namespace scanplan::graph {
 
 /// Node v is column v. For chosen i and j in different components of the
 /// chosen nodes' induced subgraph, C = the unchosen neighbours of i's
@@ -158,4 +158,4 @@ private:
 
 static_assert(mip::constraint_family<induced_connectivity> && mip::cut_separator<induced_connectivity>);
 
-} // namespace scanplan::scan::detail
+} // namespace scanplan::graph

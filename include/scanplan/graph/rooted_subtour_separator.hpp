@@ -2,9 +2,9 @@
 // known to hold a visited node makes y(delta(S)) >= 2 x_i valid for S outside R.
 #pragma once
 
-#include "../../core/tolerances.hpp"
-#include "../../graph/algorithms.hpp"
-#include "../../mip/separator.hpp"
+#include "../core/tolerances.hpp"
+#include "algorithms.hpp"
+#include "../mip/separator.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-namespace scanplan::scan::detail {
+namespace scanplan::graph {
 
 /// Tour nodes 0..k-1 with node columns x and edge columns y (degree rows
 /// y(delta(v)) = 2 x_v in the model). Each root set R holds at least one
@@ -158,4 +158,4 @@ private:
 
 static_assert(mip::cut_separator<rooted_subtour_cuts> && !mip::constraint_family<rooted_subtour_cuts>);
 
-} // namespace scanplan::scan::detail
+} // namespace scanplan::graph

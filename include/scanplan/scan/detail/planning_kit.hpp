@@ -1,0 +1,181 @@
+// The planning kit that TwoStep, OneStep, LocalSearch and auto share: option checks, the
+// covering problem of a scene, the fewest standpoints, and TwoStep's plan as everyone's start.
+#pragma once
+
+#include "../../geometry/scene_geometry.hpp"
+#include "../../graph/tsp.hpp"
+#include "../plan.hpp"
+#include "../plan_options.hpp"
+#include "cover_level.hpp"
+#include "coverage_rows.hpp"
+#include "dominance.hpp"
+#include "greedy_cover.hpp"
+#include "network_model.hpp"
+#include "plan_assembly.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace scanplan::scan::detail {
+
+inline void check_plan_options(const plan_options& opt) {
+    if (opt.redundancy < 1)
+        throw invalid_argument("scan.redundancy", "redundancy " + std::to_string(opt.redundancy) +
+                                                      " is not a k of after-pruning-k-edge-connectivity (k >= 1)");
+    if (opt.formulation != "default" && opt.formulation != "paper")
+        throw invalid_argument("scan.formulation", "unknown formulation '" + opt.formulation + "' (default or paper)");
+}
+
+/// `opt` with `share` of the time it has left: for a start plan (TwoStep
+/// before OneStep or LocalSearch) that must leave time to improve on it.
+inline plan_options time_share(plan_options opt, double share) {
+    opt.lim.time = opt.lim.time.share(share);
+    return opt;
+}
+
+/// The covering problem of a whole scene over all candidates.
+inline network_problem scene_network(const geometry::scene_geometry& g, const plan_options& opt) {
+    network_problem np;
+    np.nodes = static_cast<int>(g.candidates.size());
+    np.rows = reduced_coverage(g);
+    np.registration = registration_pairs(g);
+    np.fixed.assign(np.nodes, 0);
+    for (int f : g.fixed) np.fixed[f] = 1;
+    np.redundancy = capped_redundancy(opt.redundancy, np.nodes, np.registration);
+    np.paper = opt.formulation == "paper";
+    return np;
+}
+
+/// Share of the time limit that the default formulation gives redundancy
+/// 1's count before a redundancy k >= 2 level: its bound is a row there.
+inline constexpr double connected_bound_time_share = 0.1;
+
+/// The fewest standpoints (level 1 of TwoStep and OneStep). The default
+/// formulation drops dominated candidates first (redundancy 1; exact for the
+/// count) and adds the greedy heuristic; for redundancy k >= 2 it first
+/// bounds the count with redundancy 1 (every after-pruning-k-edge-connected
+/// network is connected, and that level is much smaller after the presolve)
+/// and holds x(free) >= that bound. Every formulation starts from a greedy
+/// plan (greedy_cover, or greedy_redundant_cover for redundancy >= 2).
+inline level_result fewest_standpoints(const geometry::scene_geometry& g, const plan_options& opt,
+                                       const std::vector<int>& start, const limits& lim) {
+    network_problem np = scene_network(g, opt);
+    limits rest = lim;
+    long long bound_nodes = 0; // the redundancy-1 bound's
+    if (!np.paper && np.redundancy >= 2) {
+        plan_options connected = opt;
+        connected.redundancy = 1;
+        limits first = lim;
+        first.time = lim.time.share(connected_bound_time_share);
+        const level_result r1 = fewest_standpoints(g, connected, {}, first);
+        if (r1.status == termination::infeasible) return r1;
+        bound_nodes = r1.nodes;
+        np.min_chosen = static_cast<int>(std::ceil(r1.bound - 1e-6));
+        opt.log(log_level::info, "redundancy " + std::to_string(opt.redundancy) + ": at least " +
+                                     std::to_string(np.min_chosen) + " free standpoints (redundancy 1's bound)");
+    }
+    mip::heuristic h;
+    std::vector<int> dominator; // of each dropped candidate (redundancy 1, default formulation)
+    if (!np.paper && np.redundancy == 1) {
+        np.banned = dominated_candidates(np.nodes, np.rows, np.registration, g.fixed, &dominator);
+        np.rows = reduced_rows(std::move(np.rows), np.banned);
+        std::vector<std::pair<int, int>> kept;
+        for (auto [a, b] : np.registration)
+            if (!np.banned[a] && !np.banned[b]) kept.emplace_back(a, b);
+        np.registration = std::move(kept);
+        long dropped = std::count(np.banned.begin(), np.banned.end(), 1);
+        opt.log(log_level::info, "presolve: " + std::to_string(dropped) + " of " + std::to_string(np.nodes) +
+                                     " candidates dominated, " + std::to_string(np.rows.size()) + " coverage rows");
+        h = greedy_cover_heuristic(np, np.nodes);
+    }
+    // A start through dropped candidates: each replaced by the kept one that dominates it, which
+    // keeps every row covered and the network connected (dominance.hpp), with no more standpoints.
+    std::vector<int> s;
+    for (int v : start) {
+        const int w = dominator.empty() ? v : kept_replacement(v, dominator);
+        if (std::find(s.begin(), s.end(), w) == s.end()) s.push_back(w);
+    }
+    if (s.empty()) { // a greedy plan as the first incumbent (the driver checks it against every constraint)
+        const std::vector<double> ones(static_cast<std::size_t>(np.nodes), 1.0);
+        s = np.redundancy >= 2 ? greedy_redundant_cover(np, ones) : greedy_cover(np, ones);
+    }
+    level_options lo{rest, opt.log, opt.seed};
+    level_result r = solve_cover_level(np, s, lo, std::move(h));
+    r.nodes += bound_nodes;
+    return r;
+}
+
+
+/// The fewest standpoints, then the exact tour through them: TwoStep's plan
+/// (solve_two_step), and the start of OneStep and LocalSearch when they are
+/// given none. `start` is level 1's MIP start (see solve_two_step).
+inline plan fewest_then_shortest_tour(const geometry::scene_geometry& g, const plan_options& opt, const plan* start) {
+    check_plan_options(opt);
+    const stopwatch clock;
+    plan out;
+    out.method = "twostep";
+    out.closed_tour = opt.closed_tour;
+    out.redundancy = opt.redundancy;
+    const int n = static_cast<int>(g.candidates.size());
+    if (n == 0) {
+        out.status = termination::infeasible;
+        out.reason = "the scene has no candidate standpoints";
+        return out;
+    }
+    const detail::level_result l1 = fewest_standpoints(g, opt, start ? start->standpoints : std::vector<int>{}, opt.lim);
+    out.nodes += l1.nodes;
+    out.bound_standpoints = l1.bound;
+    if (!l1.has_solution) {
+        out.status = l1.status;
+        if (l1.status == termination::infeasible)
+            out.reason = std::string("no set of candidates covers every coverable wall") +
+                         (g.floor_faces.empty() ? "" : " and floor face") + " with a connected" +
+                         (opt.redundancy >= 2 ? ", after-pruning-" + std::to_string(opt.redundancy) + "-edge-connected" : std::string()) + " registration network";
+        out.time_s = clock.elapsed_s();
+        return out;
+    }
+    const std::vector<int>& chosen = l1.chosen;
+    out.gap = l1.gap;
+
+    // Level 2: exact tour over the chosen standpoints (a dummy city at distance 0 opens it).
+    const int k = static_cast<int>(chosen.size());
+    const bool open = !opt.closed_tour;
+    const int cities = k + (open ? 1 : 0);
+    auto d = [&](int i, int j) -> double {
+        if (i == j) return 0.0;
+        if (open && (i == k || j == k)) return 0.0;
+        return g.routes(chosen[i], chosen[j]);
+    };
+    for (int i = 0; i < k; ++i)
+        for (int j = i + 1; j < k; ++j)
+            if (!(d(i, j) < geometry::geodesic_routes::unreachable)) {
+                out.status = termination::infeasible;
+                out.reason = "standpoints " + std::to_string(chosen[i]) + " and " + std::to_string(chosen[j]) +
+                             " cannot be reached from each other inside the routable region";
+                out.time_s = clock.elapsed_s();
+                return out;
+            }
+    graph::tsp_options to;
+    to.lim = opt.lim;
+    to.log = opt.log;
+    const graph::tsp_result r = graph::solve_tsp(cities, d, to);
+    out.nodes += r.nodes;
+    std::vector<int> order = r.tour;
+    if (open) { // rotate so the dummy is last, then drop it
+        const auto it = std::find(order.begin(), order.end(), k);
+        std::rotate(order.begin(), it + 1, order.end());
+        order.pop_back();
+    }
+    for (int& c : order) c = chosen[c];
+    set_route(out, g, std::move(order));
+    out.bound_tour_length = r.bound;
+    out.status = (l1.status == termination::optimal && r.status == termination::optimal) ? termination::optimal
+                 : is_limit(l1.status) ? l1.status : r.status;
+    out.optimal = out.status == termination::optimal;
+    out.time_s = clock.elapsed_s();
+    return out;
+}
+
+} // namespace scanplan::scan::detail
