@@ -73,8 +73,8 @@ scanplan_add_layer(graph DEPENDS scanplan_model Boost::headers)
 include(cmake/scanplan_geometry.cmake) # scanplan::geometry: CGAL, the scene reader
 # scan/ plans over geometry::scene_geometry, which is plain data (no CGAL needed).
 scanplan_add_layer(scan DEPENDS scanplan_graph)
-# gallery/: the art-gallery model (exact visibility from geometry, solved by mip).
-scanplan_add_layer(gallery DEPENDS scanplan_geometry scanplan_mip)
+# gallery/: the art-gallery model (exact visibility from geometry; a model/ instantiation).
+scanplan_add_layer(gallery DEPENDS scanplan_geometry scanplan_model)
 include(cmake/scanplan_refine.cmake) # scanplan::refine: off-grid refinement (NLopt)
 scanplan_add_layer(scanplan DEPENDS scanplan_io scanplan_graph scanplan_geometry scanplan_scan scanplan_gallery scanplan_refine)
 

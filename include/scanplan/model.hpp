@@ -5,6 +5,7 @@
 #include "core.hpp"
 #include "lp/lp_problem.hpp"
 #include "model/constraint.hpp"
+#include "model/cuts.hpp"
 #include "model/linear_expr.hpp"
 #include "model/model.hpp"
 #include "model/objective.hpp"

@@ -10,9 +10,10 @@
 #include "../geometry/point.hpp"
 #include "../geometry/scene_geometry.hpp"
 #include "../geometry/visibility.hpp"
-#include "../lp/lp_problem.hpp"
-#include "../mip/branch_and_cut.hpp"
 #include "../mip/separator.hpp"
+#include "../model/cuts.hpp"
+#include "../model/model.hpp"
+#include "../model/solve.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -182,12 +183,12 @@ private:
     std::vector<CGAL::Bbox_2> boxes_;
 };
 
-/// The covering rows sum_{g sees w} x_g >= 1 of all witnesses w, held lazily:
-/// check() is the exact coverage test; enforce() adds one witness per
-/// uncovered component.
+/// The covering rows sum_{g sees w} x_g >= 1 of all witnesses w, held lazily
+/// over the model's guard variables x: check() is the exact coverage test;
+/// enforce() adds one witness per uncovered component.
 class witness_separator {
 public:
-    explicit witness_separator(coverage& cov) : cov_(cov) {}
+    witness_separator(coverage& cov, std::vector<var> x) : cov_(cov), x_(std::move(x)) {}
 
     std::string name() const { return "witnesses"; }
 
@@ -197,18 +198,17 @@ public:
         const auto& comps = components(p.x);
         if (comps.empty()) return;
         ++iterations;
-        for (const auto& c : comps) {
-            const exact_point w = interior_point(c);
-            const std::vector<int> row = add_witness(w);
-            const std::vector<double> ones(row.size(), 1.0);
-            sink.add(row, ones, 1.0, lp::inf);
-        }
+        for (const auto& c : comps) add_cut(sink, witness_row(add_witness(interior_point(c))));
     }
 
     /// Records w and returns its row (the candidates that see it).
     std::vector<int> add_witness(const exact_point& w) {
         witnesses.push_back(w);
         return cov_.seers(w);
+    }
+    /// sum of x_g over the guards g that see a witness >= 1.
+    bounded_expr witness_row(const std::vector<int>& seers) const {
+        return sum(seers, [&](int g) { return x_[static_cast<std::size_t>(g)]; }) >= 1.0;
     }
 
     std::vector<exact_point> witnesses;
@@ -217,14 +217,15 @@ public:
 private:
     const std::vector<exact_polygon_with_holes>& components(std::span<const double> x) {
         std::vector<int> chosen;
-        for (std::size_t g = 0; g < x.size(); ++g)
-            if (x[g] > 0.5) chosen.push_back(static_cast<int>(g));
+        for (std::size_t g = 0; g < x_.size(); ++g)
+            if (value_at(x, x_[g]) > 0.5) chosen.push_back(static_cast<int>(g));
         auto it = cache_.find(chosen);
         if (it == cache_.end()) it = cache_.emplace(chosen, cov_.uncovered(chosen)).first;
         return it->second;
     }
 
     coverage& cov_;
+    std::vector<var> x_;
     std::map<std::vector<int>, std::vector<exact_polygon_with_holes>> cache_;
 };
 static_assert(mip::constraint_family<witness_separator> && !mip::cut_separator<witness_separator>);
@@ -300,8 +301,8 @@ art_gallery_visibility(const geometry::polygon& P, const std::vector<geometry::p
 
 /// The fewest candidates that together see all of P (outer ring
 /// counter-clockwise or not, holes; P must be a valid polygon with holes).
-/// Set cover over witness points, solved by mip::branch_and_cut with the
-/// witnesses as lazy constraints: whenever an integral solution is a
+/// Set cover over witness points, a model/ instantiation (one binary x_g per
+/// candidate, min sum x_g) solved with the witnesses as lazy constraints: whenever an integral solution is a
 /// candidate incumbent, the union of its guards' exact visibility regions is
 /// compared with P (CGAL Boolean operations); every uncovered component gives
 /// a witness point strictly inside it and a row sum_{g sees w} x_g >= 1. The
@@ -337,15 +338,15 @@ inline art_gallery_result solve_art_gallery(const geometry::polygon& P, const ar
         return res;
     }
 
-    detail::witness_separator sep(cov);
-    lp::lp_problem prob;
-    prob.sense = lp::objective_sense::minimize;
+    model m("art_gallery");
+    const std::vector<var> x = m.add_vars(static_cast<std::size_t>(n), 0.0, 1.0, var_type::binary, "x");
+    m.set_objective(sum(x), objective_sense::minimize);
+    detail::witness_separator sep(cov, x);
     std::vector<std::vector<int>> rows;
     auto add_row = [&](const geometry::exact_point& w) { rows.push_back(sep.add_witness(w)); };
 
     // Greedy cover: add the guard seeing the most uncovered witnesses until
     // P is covered (stopped early by the limits: then no start is offered).
-    std::vector<double> start;
     std::vector<int> chosen;
     bool greedy_done = false;
     for (;;) {
@@ -368,34 +369,21 @@ inline art_gallery_result solve_art_gallery(const geometry::polygon& P, const ar
         chosen.push_back(best);
     }
     if (opt.greedy_start && greedy_done) {
-        start.assign(static_cast<std::size_t>(n), 0.0);
-        for (int g : chosen) start[g] = 1.0;
+        for (int g : chosen) m.set_start(x[static_cast<std::size_t>(g)], 1.0); // the others start at 0
         res.greedy_guards = static_cast<int>(chosen.size());
     }
-
-    for (std::size_t r = 0; r < rows.size(); ++r) prob.add_row(1.0, lp::inf);
-    {
-        std::vector<std::vector<int>> col_rows(static_cast<std::size_t>(n));
-        for (std::size_t r = 0; r < rows.size(); ++r)
-            for (int g : rows[r]) col_rows[g].push_back(static_cast<int>(r));
-        for (int g = 0; g < n; ++g) {
-            const std::vector<double> ones(col_rows[g].size(), 1.0);
-            prob.add_column(1.0, 0.0, 1.0, col_rows[g], ones, "x" + std::to_string(g), lp::var_kind::integer);
-        }
-    }
+    for (const auto& r : rows) m.add_constraint(sep.witness_row(r));
 
     mip::mip_options mo = opt.mip;
     mo.lim = opt.lim;
-    mip::branch_and_cut<> bc(std::move(prob), mo);
-    bc.add_separator(sep);
-    if (!start.empty()) bc.add_start(start);
-    res.status = bc.solve();
-    res.bound = bc.bound();
-    res.nodes = bc.statistics().nodes;
-    if (bc.has_solution())
+    const solution s = solve(m, mo, sep);
+    res.status = s.status();
+    res.bound = s.bound();
+    res.nodes = s.nodes();
+    if (s.has_values())
         for (int g = 0; g < n; ++g)
-            if (bc.solution()[g] > 0.5) res.guards.push_back(g);
-    if (res.status == termination::optimal || bc.has_solution()) {
+            if (s.value(x[static_cast<std::size_t>(g)]) > 0.5) res.guards.push_back(g);
+    if (res.status == termination::optimal || s.has_values()) {
         // Final exact verification of the returned guards.
         if (!cov.uncovered(res.guards).empty()) res.status = termination::numerical_error;
     }

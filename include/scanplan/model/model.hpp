@@ -65,7 +65,7 @@ public:
         : id_(std::exchange(o.id_, detail::next_model_id())), name_(std::move(o.name_)),
           col_lower_(std::move(o.col_lower_)), col_upper_(std::move(o.col_upper_)),
           col_type_(std::move(o.col_type_)), col_name_(std::move(o.col_name_)), rows_(std::move(o.rows_)),
-          objectives_(std::move(o.objectives_)) {
+          objectives_(std::move(o.objectives_)), start_(std::move(o.start_)) {
         o.clear_contents();
     }
     model& operator=(model&& o) noexcept {
@@ -78,6 +78,7 @@ public:
             col_name_ = std::move(o.col_name_);
             rows_ = std::move(o.rows_);
             objectives_ = std::move(o.objectives_);
+            start_ = std::move(o.start_);
             o.clear_contents();
         }
         return *this;
@@ -94,6 +95,7 @@ public:
         m.col_name_ = col_name_;
         m.rows_ = rows_;
         m.objectives_ = objectives_;
+        m.start_ = start_;
         for (row& r : m.rows_) r.expr.rebind(m.id_);
         for (objective& o : m.objectives_) o.expr.rebind(m.id_);
         return m;
@@ -253,6 +255,29 @@ public:
 
     // --- lowering ----------------------------------------------------------------------
 
+    // ---- MIP start -------------------------------------------------------------
+
+    /// Proposes `value` for v in the MIP start (the first incumbent the
+    /// branch-and-cut checks against every constraint and separator, and
+    /// keeps when feasible). Variables given no value start at the point of
+    /// their bounds nearest 0. Throws model.nonfinite for a non-finite value.
+    void set_start(var v, double value) {
+        const std::size_t j = col(v, "model::set_start");
+        if (!std::isfinite(value)) throw invalid_argument("model.nonfinite", "model::set_start: value is not finite");
+        if (start_.size() < col_lower_.size()) start_.resize(col_lower_.size(), std::nan(""));
+        start_[j] = value;
+    }
+    void clear_start() noexcept { start_.clear(); }
+    bool has_start() const noexcept { return !start_.empty(); }
+    /// The start by column (size num_vars()), or empty without one.
+    std::vector<double> start_values() const {
+        if (start_.empty()) return {};
+        std::vector<double> s(col_lower_.size());
+        for (std::size_t j = 0; j < s.size(); ++j)
+            s[j] = j < start_.size() && !std::isnan(start_[j]) ? start_[j] : std::min(std::max(0.0, col_lower_[j]), col_upper_[j]); // crossed bounds: the upper
+        return s;
+    }
+
     /// The model as plain data, with its single objective or, if there are
     /// several, the one of highest priority (the first added among equals);
     /// with none, the zero objective (minimize).
@@ -338,6 +363,7 @@ private:
         col_name_.clear();
         rows_.clear();
         objectives_.clear();
+        start_.clear();
     }
 
     /// Column of v, checking it belongs to this model.
@@ -395,6 +421,7 @@ private:
     std::vector<std::string> col_name_;
     std::vector<row> rows_;
     std::vector<objective> objectives_;
+    std::vector<double> start_; ///< MIP start by column (empty: none); NaN: not given
 };
 
 } // namespace scanplan

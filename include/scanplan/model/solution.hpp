@@ -37,6 +37,17 @@ public:
     termination status() const noexcept { return status_; }
     /// Objective value of the primal point (offset included); NaN when unknown.
     double objective_value() const noexcept { return objective_; }
+    /// The proven bound on the objective of the level solved last (a lower bound
+    /// when minimizing, upper when maximizing; the objective itself for an LP
+    /// solved to optimality); NaN when none is known.
+    double bound() const noexcept { return bound_; }
+    /// Branch-and-cut nodes over every level (0 for an LP).
+    std::int64_t nodes() const noexcept { return nodes_; }
+    /// Set by the solver layer.
+    void set_search(double bound, std::int64_t nodes) noexcept {
+        bound_ = bound;
+        nodes_ = nodes;
+    }
 
     /// True when primal values are present (the model may still have no variables).
     bool has_values() const noexcept { return !primal_.empty(); }
@@ -88,6 +99,8 @@ private:
     double objective_ = std::numeric_limits<double>::quiet_NaN();
     std::vector<double> primal_;
     std::vector<double> duals_;
+    double bound_ = std::numeric_limits<double>::quiet_NaN();
+    std::int64_t nodes_ = 0;
 };
 
 } // namespace scanplan

@@ -27,16 +27,20 @@ solution solve_level(const model& m, const lp::lp_problem& p, const mip::mip_opt
         lo.tol = opt.tol;
         lp::simplex_solver s(p, lo);
         const termination t = s.solve();
-        if (t == termination::optimal || is_limit(t))
-            return solution(m.id(), t, s.objective(), s.primal(), t == termination::optimal ? s.row_duals() : std::vector<double>{});
+        if (t == termination::optimal || is_limit(t)) {
+            solution r(m.id(), t, s.objective(), s.primal(), t == termination::optimal ? s.row_duals() : std::vector<double>{});
+            r.set_search(t == termination::optimal ? s.objective() : std::nan(""), 0);
+            return r;
+        }
         return solution(m.id(), t, std::nan(""), {});
     }
     mip::branch_and_cut<> bc(p, opt);
     (bc.add_separator(seps), ...);
     if (!start.empty()) bc.add_start(start);
     const termination t = bc.solve();
-    if (bc.has_solution()) return solution(m.id(), t, bc.objective(), bc.solution());
-    return solution(m.id(), t, std::nan(""), {});
+    solution r = bc.has_solution() ? solution(m.id(), t, bc.objective(), bc.solution()) : solution(m.id(), t, std::nan(""), {});
+    r.set_search(bc.bound(), bc.statistics().nodes);
+    return r;
 }
 
 } // namespace detail
@@ -45,18 +49,22 @@ solution solve_level(const model& m, const lp::lp_problem& p, const mip::mip_opt
 /// first; each later level is solved subject to every earlier objective
 /// staying within min(abs_tol, rel_tol |z*|) of its optimum z* (only the
 /// tolerances set > 0 count; none set: exactly z*), starting from the previous level's
-/// solution. Separators (lazy constraint families over the model's variables
-/// by index) apply to every level. The returned objective is the last level's.
+/// solution; the first level starts from the model's MIP start
+/// (model::set_start) when it has one. Separators (lazy constraint families
+/// and cut separators, written against the model's handles with model/cuts.hpp
+/// or over its columns by index) apply to every level. The returned
+/// objective and bound are the last level's; nodes count every level's.
 template <class... Separators>
     requires(mip::separator<Separators> && ...)
 solution solve(const model& m, const mip::mip_options& opt = {}, Separators&... seps) {
     const std::vector<objective> levels = m.objectives_by_priority();
     if (levels.size() <= 1) {
         const lp::lp_problem p = m.lower();
-        return detail::solve_level(m, p, opt, {}, seps...);
+        return detail::solve_level(m, p, opt, m.start_values(), seps...);
     }
     std::vector<std::pair<objective, double>> fixed; // earlier levels with their optimum z*
-    std::vector<double> start;
+    std::vector<double> start = m.start_values();
+    std::int64_t nodes = 0;
     solution last;
     for (const objective& level : levels) {
         lp::lp_problem p = m.lower(level);
@@ -79,6 +87,8 @@ solution solve(const model& m, const mip::mip_options& opt = {}, Separators&... 
                 p.add_row(z - tol - c, lp::inf, cols, vals);
         }
         last = detail::solve_level(m, p, opt, start, seps...);
+        nodes += last.nodes();
+        last.set_search(last.bound(), nodes);
         if (last.status() != termination::optimal) return last;
         start.assign(last.values().begin(), last.values().end());
         fixed.emplace_back(level, level.expr.evaluate(start));
