@@ -322,8 +322,8 @@ TEST_CASE("Ctrl-C during any stage of auto: exit 5, the best plan so far, the st
         {"localsearch", " --ls-iterations 100000", "waterloo_c", "auto: stage localsearch started"},
         {"onestep", "", "waterloo_c", "tour bounds:"},
     };
-    for (int at = 0; at < 3; ++at) {
-        const auto& c = cases[at];
+    for (int which = 0; which < 3; ++which) {
+        const auto& c = cases[which];
         const std::string stage = c.stage;
         CAPTURE(stage);
         const scanplan::test::temp_dir dir;
@@ -340,15 +340,20 @@ TEST_CASE("Ctrl-C during any stage of auto: exit 5, the best plan so far, the st
         CHECK(s["method"] == "auto");
         CHECK(s["status"] == "interrupted");
         CHECK(s["optimal"] == false);
-        REQUIRE(s["stages"].size() == 3);
+        // twostep, localsearch, [twostep again while the count is unproven, localsearch], onestep
+        const int stages = static_cast<int>(s["stages"].size());
+        REQUIRE(stages >= 3);
+        REQUIRE(stages <= 5);
+        const int at = which < 2 ? which : stages - 1;
+        CHECK(s["stages"][at]["name"] == stage);
         CHECK(s["stages"][at]["ran"] == true);
         CHECK(s["stages"][at]["status"] == "interrupted");
-        for (int later = at + 1; later < 3; ++later) {
+        for (int later = at + 1; later < stages; ++later) {
             CHECK(s["stages"][later]["ran"] == false);
             CHECK(s["stages"][later]["note"].get<std::string>().find("stopped") != std::string::npos);
         }
         int stage_index = -1; // the stage that produced the plan: this one or an earlier one
-        for (int k = 0; k < 3; ++k)
+        for (int k = 0; k < stages; ++k)
             if (s["stages"][k]["produced"].get<bool>()) stage_index = k;
         REQUIRE(stage_index >= 0);
         CHECK(stage_index <= at);
@@ -412,7 +417,7 @@ TEST_CASE("scanplan plan without --method runs auto: the stages in the summary a
     CHECK(s["method"] == "auto");
     CHECK(s["optimal"] == (r.exit_code == 0));
     CHECK(s["time_s"].get<double>() <= 10.0 + 2.0);
-    REQUIRE(s["stages"].size() == 3);
+    REQUIRE(s["stages"].size() == 3); // TwoStep proves the count: no second count search
     int produced = 0;
     double seconds = 0.0;
     for (const auto& st : s["stages"]) {
