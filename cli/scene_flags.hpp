@@ -22,7 +22,7 @@ namespace scanplan::cli::detail {
 inline std::set<std::string> parameter_flags() {
     return {"--grid-size", "--min-range", "--max-range", "--max-incidence", "--min-wall-overlap",
             "--min-floor-overlap", "--clearance", "--redundancy", "--tour", "--registrability",
-            "--min-normal-eigenvalue"};
+            "--min-normal-eigenvalue", "--coverage-tolerance"};
 }
 
 /// The parameter flags without a value (--strict: uncoverable walls are an
@@ -38,7 +38,9 @@ inline std::set<std::string> with(std::set<std::string> base, const std::set<std
 inline constexpr const char* parameter_flags_usage =
     "  --grid-size G --min-range D --max-range D --max-incidence DEG --min-wall-overlap L\n"
     "  --min-floor-overlap A --clearance C --redundancy K --tour closed|open --observe-floor\n"
-    "                  override the scene's parameters\n"
+    "  --coverage-tolerance T\n"
+    "                  override the scene's parameters (--coverage-tolerance: wall stretches that no\n"
+    "                  standpoint observes may each be up to, not including, T m long; 0: none)\n"
     "  --strict        wall parts that no candidate observes are an error (listed), not a count\n"
     "  --registrability overlap|normals --min-normal-eigenvalue M\n"
     "                  registrability rule: overlap (the spec's, default) or normals, which\n"
@@ -90,6 +92,7 @@ inline void apply_parameter_flags(const args& a, geometry::scene_parameters& p) 
     p.min_wall_overlap = a.number("--min-wall-overlap", p.min_wall_overlap);
     p.min_floor_overlap = a.number("--min-floor-overlap", p.min_floor_overlap);
     p.clearance = a.number("--clearance", p.clearance);
+    p.coverage_tolerance = a.number("--coverage-tolerance", p.coverage_tolerance);
     if (a.has("--redundancy")) {
         const double k = a.number("--redundancy", 1);
         if (k != std::floor(k)) throw args::usage("flag --redundancy expects an integer");
@@ -106,7 +109,7 @@ inline nlohmann::json parameters_json(const geometry::scene_parameters& p) {
     return {{"grid_size", p.grid_size}, {"min_range", p.min_range}, {"max_range", p.max_range},
             {"max_incidence_deg", p.max_incidence_deg}, {"min_wall_overlap", p.min_wall_overlap},
             {"min_floor_overlap", p.min_floor_overlap}, {"clearance", p.clearance}, {"redundancy", p.redundancy},
-            {"tour", p.tour}, {"observe_floor", p.observe_floor}};
+            {"tour", p.tour}, {"observe_floor", p.observe_floor}, {"coverage_tolerance", p.coverage_tolerance}};
 }
 
 } // namespace scanplan::cli::detail

@@ -20,6 +20,7 @@ struct scene_parameters {
     int redundancy = 1;              ///< k of after-pruning-k-edge-connectivity
     std::string tour = "closed";     ///< "closed" or "open"
     bool observe_floor = false;      ///< every floor face must be seen too
+    double coverage_tolerance = 0.0; ///< t [m]: unobserved wall stretches shorter than t are allowed (0: exact)
 };
 
 /// Empty when the parameters make sense, else the reason (naming the parameter).
@@ -28,10 +29,10 @@ inline std::string check(const scene_parameters& p) {
         return std::string(name) + " = " + std::to_string(v) + ": " + why;
     };
     const double values[] = {p.grid_size, p.min_range, p.max_range, p.max_incidence_deg,
-                             p.min_wall_overlap, p.min_floor_overlap, p.clearance};
+                             p.min_wall_overlap, p.min_floor_overlap, p.clearance, p.coverage_tolerance};
     const char* names[] = {"grid_size", "min_range", "max_range", "max_incidence_deg",
-                           "min_wall_overlap", "min_floor_overlap", "clearance"};
-    for (int k = 0; k < 7; ++k)
+                           "min_wall_overlap", "min_floor_overlap", "clearance", "coverage_tolerance"};
+    for (int k = 0; k < 8; ++k)
         if (!std::isfinite(values[k])) return bad(names[k], values[k], "must be finite");
     if (!(p.grid_size > 0)) return bad("grid_size", p.grid_size, "must be positive");
     if (p.min_range < 0) return bad("min_range", p.min_range, "must not be negative");
@@ -42,6 +43,7 @@ inline std::string check(const scene_parameters& p) {
     if (p.min_wall_overlap < 0) return bad("min_wall_overlap", p.min_wall_overlap, "must not be negative");
     if (p.min_floor_overlap < 0) return bad("min_floor_overlap", p.min_floor_overlap, "must not be negative");
     if (p.clearance < 0) return bad("clearance", p.clearance, "must not be negative");
+    if (p.coverage_tolerance < 0) return bad("coverage_tolerance", p.coverage_tolerance, "must not be negative");
     if (p.redundancy < 1) return "redundancy must be at least 1";
     if (p.tour != "closed" && p.tour != "open") return "tour must be \"closed\" or \"open\", got \"" + p.tour + "\"";
     return {};

@@ -6,6 +6,7 @@
 #include <scanplan/core/error.hpp>
 #include <scanplan/core/status.hpp>
 #include <scanplan/io/detail/atomic_file.hpp>
+#include <scanplan/geometry/coverage_tolerance.hpp>
 #include <scanplan/geometry/feasible_parameters.hpp>
 #include <scanplan/geometry/registrability.hpp>
 #include <scanplan/geometry/scene_geometry.hpp>
@@ -54,6 +55,26 @@ to_scene_fn to_scene_of(const S& s) {
         return [&s](geometry::point p) { return std::array<double, 2>(s.frame.to_scene(p)); };
     else
         return [&s](geometry::point p) { return std::array<double, 2>(s.to_scene(p)); };
+}
+
+/// The spec's coordinate members of a file written from a scene with frame `f`
+/// (io::coordinate_frame, or anything with `crs` and `geographic`): the scene's
+/// "crs" unchanged, or "crs_units": "metres" for an unnamed local frame (a
+/// lon/lat scene gets neither, RFC 7946). Frames without those members add nothing.
+template <class F>
+void add_crs_members(nlohmann::json& doc, const F& f) {
+    if constexpr (requires { f.crs; f.geographic; }) {
+        if (!f.crs.is_null()) doc["crs"] = f.crs;
+        else if (!f.geographic) doc["crs_units"] = "metres";
+    }
+}
+
+/// The frame of an io::scene (its `frame`) or the frame itself.
+template <class S>
+    requires scene_frame<S> || scene_with_frame<S>
+const auto& frame_of(const S& s) {
+    if constexpr (scene_with_frame<S>) return s.frame;
+    else return s;
 }
 
 /// Why an infeasible scene has no plan, from its geometry alone: the
@@ -306,6 +327,13 @@ inline nlohmann::json plan_summary(const scan::plan& p, const geometry::scene_ge
     s["candidates"] = g.candidates.size();
     s["registrability_edges"] = g.registrability.size();
     s["uncoverable_length"] = g.uncoverable_length;
+    {   // the coverable wall the standpoints leave unobserved (< coverage_tolerance per stretch)
+        const auto u = infeasible ? geometry::unobserved_stretches{}
+                                  : geometry::unobserved(g.segments, g.candidates.size(), p.standpoints);
+        s["longest_unobserved"] = u.longest;
+        s["unobserved_length"] = u.total;
+        s["unobserved_stretches"] = u.count;
+    }
     s["time_s"] = p.time_s;
     s["nodes"] = p.nodes;
     s["parameters"] = parameters_in_force.is_null() ? nlohmann::json::object() : parameters_in_force;
@@ -407,7 +435,9 @@ template <class S>
     requires scene_frame<S> || scene_with_frame<S>
 void write_plan_geojson(std::ostream& os, const scan::plan& p, const geometry::scene_geometry& g, const S& scn,
                         const nlohmann::json& parameters_in_force, const infeasibility_diagnosis* diagnosis = nullptr) {
-    write_plan_geojson(os, p, g, to_scene_of(scn), parameters_in_force, diagnosis);
+    nlohmann::json doc = plan_geojson(p, g, to_scene_of(scn), parameters_in_force, diagnosis);
+    add_crs_members(doc, frame_of(scn));
+    os << doc.dump() << '\n';
 }
 
 /// write_plan_geojson to `path` (via `path.tmp` and an atomic rename).
@@ -423,7 +453,10 @@ template <class S>
     requires scene_frame<S> || scene_with_frame<S>
 void write_plan_file(const std::string& path, const scan::plan& p, const geometry::scene_geometry& g, const S& scn,
                      const nlohmann::json& parameters_in_force, const infeasibility_diagnosis* diagnosis = nullptr) {
-    write_plan_file(path, p, g, to_scene_of(scn), parameters_in_force, diagnosis);
+    nlohmann::json doc = plan_geojson(p, g, to_scene_of(scn), parameters_in_force, diagnosis);
+    add_crs_members(doc, frame_of(scn));
+    const std::string text = doc.dump() + "\n";
+    detail::write_file_atomically(path, "plan.write", [&](std::ostream& os) { os << text; });
 }
 
 } // namespace scanplan::io

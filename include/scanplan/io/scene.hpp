@@ -17,6 +17,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <optional>
 #include <vector>
 
 namespace scanplan::io {
@@ -24,6 +25,7 @@ namespace scanplan::io {
 /// Maps the scene's own coordinates to the local metric frame and back.
 struct coordinate_frame {
     bool geographic = false;          ///< lon/lat input, projected
+    nlohmann::json crs;               ///< the scene's GeoJSON 2008 "crs" member, unchanged (null: none)
     double origin_x = 0, origin_y = 0; ///< metric input: scene = local + origin
     detail::stereographic projection; ///< geographic input
 
@@ -88,6 +90,16 @@ inline std::string string_member(const nlohmann::json& o, const char* key) {
     return it != o.end() && it->is_string() ? it->get<std::string>() : std::string();
 }
 
+/// Does a CRS name (URN, EPSG:N, OGC CRS84) mean longitude/latitude (EPSG:4326, CRS84)?
+inline bool crs_names_lonlat(const std::string& name) {
+    std::string upper;
+    for (char ch : name) upper += static_cast<char>(ch >= 'a' && ch <= 'z' ? ch - 32 : ch);
+    auto ends_with = [&](const std::string& tail) {
+        return upper.size() >= tail.size() && upper.compare(upper.size() - tail.size(), tail.size(), tail) == 0;
+    };
+    return ends_with("CRS84") || ends_with("CRS:84") || ends_with(":4326");
+}
+
 inline std::string type_of(const nlohmann::json& v) { return std::string("JSON ") + v.type_name(); }
 
 inline std::size_t line_of(const std::string& text, std::size_t byte) {
@@ -139,8 +151,23 @@ public:
                 any = true;
             });
         }
+        // The named CRS (spec: {"type": "name", "properties": {"name": ...}}), kept unchanged.
+        std::optional<bool> crs_lonlat;
+        if (j.contains("crs") && !j["crs"].is_null()) {
+            const auto& c = j["crs"];
+            if (!c.is_object() || string_member(c, "type") != "name" || !c.contains("properties") ||
+                !c["properties"].is_object() || string_member(c["properties"], "name").empty())
+                fail("scene.bad_crs", "member 'crs' must be {\"type\": \"name\", \"properties\": {\"name\": \"urn:ogc:def:crs:EPSG::N\"}}, got " +
+                                          c.dump().substr(0, 80));
+            s.frame.crs = c;
+            crs_lonlat = crs_names_lonlat(string_member(c["properties"], "name"));
+        }
         const bool degrees = j.contains("crs_units") && j["crs_units"] == "degrees";
-        s.frame.geographic = any && (degrees || (all_lonlat && maxx - minx < 0.5 && maxy - miny < 0.5));
+        if (crs_lonlat && degrees != *crs_lonlat && j.contains("crs_units"))
+            fail("scene.bad_crs", "member 'crs' names " + std::string(*crs_lonlat ? "longitude/latitude" : "a projected CRS") +
+                                      " but crs_units is " + j["crs_units"].dump());
+        if (crs_lonlat) s.frame.geographic = any && *crs_lonlat;
+        else s.frame.geographic = any && (degrees || (all_lonlat && maxx - minx < 0.5 && maxy - miny < 0.5));
         if (s.frame.geographic) {
             // The local projection is meant for a site, not a continent (and breaks down far away).
             if (maxx - minx > max_lonlat_span || maxy - miny > max_lonlat_span)
@@ -313,6 +340,7 @@ private:
         num("min_wall_overlap", par.min_wall_overlap);
         num("min_floor_overlap", par.min_floor_overlap);
         num("clearance", par.clearance);
+        num("coverage_tolerance", par.coverage_tolerance);
         if (p.contains("redundancy")) {
             if (!p["redundancy"].is_number_integer()) fail("scene.bad_parameter", "parameters.redundancy must be an integer");
             par.redundancy = p["redundancy"].get<int>();
@@ -326,7 +354,8 @@ private:
             par.observe_floor = p["observe_floor"].get<bool>();
         }
         static const char* known[] = {"grid_size", "min_range", "max_range", "max_incidence_deg", "min_wall_overlap",
-                                      "min_floor_overlap", "clearance", "redundancy", "tour", "observe_floor"};
+                                      "min_floor_overlap", "clearance", "redundancy", "tour", "observe_floor",
+                                      "coverage_tolerance"};
         for (const auto& [k, v] : p.items()) {
             bool ok = false;
             for (const char* n : known) ok = ok || k == n;

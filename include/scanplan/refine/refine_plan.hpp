@@ -184,10 +184,15 @@ private:
     };
 
     /// The segments no other standpoint observes wholly: standpoint k must keep them.
+    /// Segments the grid plan leaves unobserved (coverage_tolerance > 0) are not
+    /// needed: keeping the others observed keeps every unobserved stretch as short.
     std::vector<std::size_t> needy_segments(std::size_t k) const {
         std::vector<std::size_t> out;
         for (std::size_t s = 0; s < g_.segments.size(); ++s) {
             const geometry::wall_segment& seg = g_.segments[s];
+            if (std::none_of(ids_.begin(), ids_.end(),
+                             [&](int id) { return std::binary_search(seg.observers.begin(), seg.observers.end(), id); }))
+                continue;
             bool held = false;
             for (std::size_t j = 0; j < stands_.size() && !held; ++j) {
                 if (j == k) continue;

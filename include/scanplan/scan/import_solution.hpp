@@ -165,8 +165,9 @@ inline plan plan_from_solution(const geometry::scene_geometry& g, const plan_opt
     const auto rows = detail::coverage_rows(g);
     for (std::size_t r = 0; r < rows.size(); ++r)
         if (std::none_of(rows[r].begin(), rows[r].end(), [&](int v) { return on[v] != 0; })) {
-            const bool wall = r < g.segments.size();
-            fail(0, (wall ? "wall segment " + std::to_string(r) : "floor face " + std::to_string(r - g.segments.size())) +
+            const std::size_t walls = rows.size() - g.floor_faces.size();
+            const bool wall = r < walls, windows = g.parameters.coverage_tolerance > 0;
+            fail(0, (wall ? (windows ? "wall window " : "wall segment ") + std::to_string(r) : "floor face " + std::to_string(r - walls)) +
                         " is observed by no chosen standpoint");
         }
     {

@@ -2,6 +2,7 @@
 // sets) after preprocessing: duplicates merged, implied rows dropped.
 #pragma once
 
+#include "../../geometry/coverage_tolerance.hpp"
 #include "../../geometry/scene_geometry.hpp"
 
 #include <algorithm>
@@ -36,10 +37,11 @@ inline std::vector<std::vector<int>> reduced_rows(std::vector<std::vector<int>> 
     return kept;
 }
 
-/// Every coverage row of the scene: wall segments, then floor faces.
+/// Every coverage row of the scene: the wall rows, then floor faces. The wall rows
+/// are the segments' observer sets (coverage_tolerance 0, one row per segment),
+/// or the tolerance windows' (geometry::tolerance_rows; fewer rows than segments).
 inline std::vector<std::vector<int>> coverage_rows(const geometry::scene_geometry& g) {
-    std::vector<std::vector<int>> rows;
-    for (const auto& s : g.segments) rows.push_back(s.observers);
+    std::vector<std::vector<int>> rows = geometry::tolerance_rows(g.segments, g.parameters.coverage_tolerance);
     for (const auto& f : g.floor_faces) rows.push_back(f.observers);
     return rows;
 }
