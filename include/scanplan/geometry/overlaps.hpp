@@ -3,6 +3,7 @@
 #pragma once
 
 #include "detail/floor_overlap.hpp"
+#include "detail/progress.hpp"
 #include "detail/run_on_threads.hpp"
 #include "geometry_tolerances.hpp"
 #include "scene_geometry.hpp"
@@ -31,7 +32,8 @@ inline std::vector<pair_overlap> compute_overlaps(const std::vector<point>& cand
                                                   const std::vector<wall_segment>& segments,
                                                   const std::vector<detail::floor_region>& floor, const scene_parameters& par,
                                                   const geometry_tolerances& tol = {}, unsigned threads = 0,
-                                                  const std::atomic<bool>* stop = nullptr) {
+                                                  const std::atomic<bool>* stop = nullptr,
+                                                  detail::progress_meter* progress = nullptr) {
     const std::size_t n = candidates.size();
     std::vector<double> wall(n * n, 0.0);
     for (const wall_segment& s : segments) {
@@ -66,6 +68,7 @@ inline std::vector<pair_overlap> compute_overlaps(const std::vector<point>& cand
                 o.floor = detail::floor_overlap(floor[a], floor[b], tol.floor_boundary);
                 part[t].push_back(o);
             }
+            if (progress) progress->tick();
         }
     };
     detail::run_on_threads(threads, work);

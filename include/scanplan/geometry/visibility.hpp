@@ -2,6 +2,7 @@
 // the wall parts it observes under range, incidence and facing side.
 #pragma once
 
+#include "detail/progress.hpp"
 #include "detail/run_on_threads.hpp"
 
 #include <atomic>
@@ -186,7 +187,8 @@ inline double visibility_cell(const std::vector<wall>& walls, const geometry_tol
 inline void compute_visibility(const std::vector<wall>& walls, const std::vector<point>& candidates,
                                const scene_parameters& par, std::vector<ring>& polys,
                                std::vector<std::vector<wall_part>>& observed, unsigned threads = 0,
-                               const geometry_tolerances& tol = {}, const std::atomic<bool>* stop = nullptr) {
+                               const geometry_tolerances& tol = {}, const std::atomic<bool>* stop = nullptr,
+                               detail::progress_meter* progress = nullptr) {
     polys.assign(candidates.size(), {});
     observed.assign(candidates.size(), {});
     if (candidates.empty() || walls.empty()) return;
@@ -196,7 +198,10 @@ inline void compute_visibility(const std::vector<wall>& walls, const std::vector
     auto work = [&](unsigned t) {
         visibility_engine engine(walls, cell, tol);
         for (std::size_t k = t; k < candidates.size() && !(stop && stop->load(std::memory_order_relaxed)); k += threads)
+        {
             engine.compute(candidates[k], par, polys[k], observed[k]);
+            if (progress) progress->tick();
+        }
     };
     detail::run_on_threads(threads, work);
 }
