@@ -3,6 +3,7 @@
 #pragma once
 
 #include "args.hpp"
+#include "crs.hpp"
 #include "exit_codes.hpp"
 
 #include <scanplan/io/footprints.hpp>
@@ -35,7 +36,9 @@ inline const std::string footprints_usage =
     "  --strict           a building that has to be rejected is an error\n"
     "  --keep-courtyards  keep the holes enclosed by buildings (default: filled in,\n"
     "                     they cannot be reached from outside)\n"
-    "  --name NAME        the scene's name (default: the output file's stem)\n";
+    "  --name NAME        the scene's name (default: the output file's stem)\n"
+    "  --crs EPSG:N       the projected CRS of metric input (written as the scene's crs member,\n"
+    "                     urn:ogc:def:crs:EPSG::N; default: the input's own crs member, if any)\n";
 
 namespace detail {
 
@@ -59,7 +62,7 @@ inline std::vector<std::string> split_list(const std::string& s, const char* fla
 
 inline int footprints_command(int argc, char** argv) {
     const auto started = std::chrono::steady_clock::now();
-    args a(argc, argv, 2, {"-o", "--output", "--margin", "--select", "--bbox", "--coords", "--name"}, {"--strict", "--keep-courtyards", "--help"});
+    args a(argc, argv, 2, {"-o", "--output", "--margin", "--select", "--bbox", "--coords", "--name", "--crs"}, {"--strict", "--keep-courtyards", "--help"});
     if (a.has("--help")) {
         std::cout << footprints_usage;
         return exit_ok;
@@ -95,7 +98,14 @@ inline int footprints_command(int argc, char** argv) {
 
     const std::string& input = a.positional()[0];
     const io::footprint_file file = io::read_footprints(input, coords);
-    const io::footprint_scene scene = io::build_footprint_scene(file, opt); // --strict: the first rejection is thrown
+    nlohmann::json crs_flag;
+    if (auto c = a.get("--crs")) {
+        if (file.geographic)
+            throw args::usage("flag --crs names a projected CRS, but " + input + " is in longitude/latitude (the scene keeps lon/lat)");
+        crs_flag = crs_member_from_flag("--crs", *c);
+    }
+    io::footprint_scene scene = io::build_footprint_scene(file, opt); // --strict: the first rejection is thrown
+    if (!crs_flag.is_null()) scene.json["crs"] = crs_flag;
     for (const auto& w : scene.report.warnings) std::fprintf(stderr, "scanplan: warning: %s\n", w.c_str());
     io::write_footprint_scene(*output, scene.json);
     const auto& r = scene.report;

@@ -4,8 +4,10 @@
 #pragma once
 
 #include "args.hpp"
+#include "crs.hpp"
 #include "exit_codes.hpp"
 #include "model_export.hpp"
+#include "plan_outputs.hpp"
 #include "scene_flags.hpp"
 #include "strict_coverage.hpp"
 
@@ -21,6 +23,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -55,6 +58,11 @@ inline const std::string plan_usage = std::string(
     "  --threads N     visibility threads (default: all)\n"
     "  -o FILE         write the plan GeoJSON (written also for infeasible scenes)\n"
     "  --svg FILE      draw the plan: route, registration network, numbered standpoints\n"
+    "  --report FILE   one self-contained HTML page for the crew: the map, the route in order (legs,\n"
+    "                  cumulative length, links, wall each standpoint observes), parameters, solver progress\n"
+    "  --gpx FILE      standpoints (waypoints) and route (track) in WGS 84; needs the scene's CRS\n"
+    "  --crs EPSG:N    the scene's projected CRS (overrides its crs member; written to the plan as\n"
+    "                  urn:ogc:def:crs:EPSG::N)\n"
     "  --json          print the plan's summary object as JSON instead of the text report\n"
     "  --quiet         no progress or solver log on stderr\n") +
     detail::model_export_usage + std::string(
@@ -100,7 +108,7 @@ inline std::string feasible_hint_lines(const geometry::feasible_parameters& f) {
 
 inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
     args a(argc, argv, 2,
-           detail::with(detail::with(detail::parameter_flags(), {"--method", "--formulation", "--time-limit", "--seed", "-o", "--svg", "--threads",
+           detail::with(detail::with(detail::parameter_flags(), {"--method", "--formulation", "--time-limit", "--seed", "-o", "--svg", "--threads", "--report", "--gpx", "--crs",
                                                     "--ls-neighbours", "--ls-iterations", "--ls-candidates", "--refine-radius"}),
                         detail::model_export_flags()),
            detail::with(detail::parameter_switches(), {"--json", "--quiet", "--help", "--refine"}));
@@ -134,12 +142,28 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
 
     io::scene scene = io::read_scene(file);
     detail::apply_parameter_flags(a, scene.description.parameters);
+    if (auto crs = a.get("--crs")) {
+        if (scene.frame.geographic)
+            throw args::usage("flag --crs names a projected CRS, but " + file + " is in longitude/latitude (it has no CRS to set)");
+        scene.frame.crs = crs_member_from_flag("--crs", *crs);
+    } else if (!scene.frame.crs.is_null() && !scene.frame.geographic) {
+        const std::string name = scene.frame.crs["properties"]["name"].get<std::string>();
+        if (auto why = check_projected_crs(name); !why.empty())
+            throw scanplan::invalid_argument("scene.bad_crs", file + ": member 'crs': " + why);
+    }
+    if (a.has("--gpx") && scene.frame.crs.is_null() && !scene.frame.geographic)
+        throw args::usage("flag --gpx needs the scene's CRS: " + file +
+                          " is in an unnamed local frame (no crs member, not longitude/latitude); give --crs EPSG:N");
     if (!quiet)
         for (const auto& w : scene.warnings) std::fprintf(stderr, "scanplan: warning: %s\n", w.c_str());
 
     geometry::geometry_options gopt;
     gopt.threads = static_cast<unsigned>(threads);
     gopt.stop = &stop;
+    if (!quiet) // progress lines; the warnings are printed below
+        gopt.log.sink = [](std::string_view line) {
+            if (line.rfind("warning: ", 0) != 0) std::cerr << "scanplan: " << line << '\n';
+        };
     if (!quiet) std::fprintf(stderr, "scanplan: computing the geometry of %s ...\n", file.c_str());
     const geometry::scene_geometry g = geometry::compute_scene_geometry(scene.description, gopt, detail::registrability_flags(a, scene.description.parameters));
     if (g.interrupted) {
@@ -160,7 +184,16 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
     opt.closed_tour = g.parameters.tour != "open";
     opt.lim.time_limit_s = time_limit;
     opt.lim.stop = &stop;
-    if (!quiet) opt.log.sink = [](std::string_view line) { std::cerr << line << '\n'; };
+    // The solver's log: printed (unless --quiet) and, for --report, its progress lines kept.
+    progress_recorder progress;
+    const auto solve_start = std::chrono::steady_clock::now();
+    const bool report = a.has("--report");
+    if (!quiet || report)
+        opt.log.sink = [&progress, quiet, report, solve_start](std::string_view line) {
+            if (!quiet) std::cerr << line << '\n';
+            if (report)
+                progress.line(line, std::chrono::duration<double>(std::chrono::steady_clock::now() - solve_start).count());
+        };
     opt.seed = static_cast<unsigned>(seed);
     opt.formulation = formulation;
     auto whole = [&](const char* flag, int fallback, int least) {
@@ -210,7 +243,26 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
             io::write_plan_svg_file(*svg, p, g, so);
             written.push_back(*svg);
         }
-    } else if (a.has("-o") || a.has("--svg")) {
+    }
+    const output_frame frame{io::to_scene_of(scene), scene.frame.crs, scene.frame.geographic};
+    if (has_plan) {
+        if (auto gpx = a.get("--gpx")) {
+            write_gpx_file(*gpx, p, g, frame, !scene.name.empty() ? scene.name : std::filesystem::path(file).stem().string());
+            written.push_back(*gpx);
+        }
+    }
+    if (infeasible || has_plan) {
+        if (auto html = a.get("--report")) {
+            report_input ri;
+            ri.title = !scene.name.empty() ? scene.name : std::filesystem::path(file).filename().string();
+            ri.scene_file = file;
+            ri.summary = io::plan_summary(p, g, parameters, why);
+            ri.progress = progress.points();
+            write_report_file(*html, p, g, frame, ri);
+            written.push_back(*html);
+        }
+    }
+    if (!(infeasible || has_plan) && (a.has("-o") || a.has("--svg") || a.has("--report") || a.has("--gpx"))) {
         std::fprintf(stderr, "scanplan: no plan found (%s); nothing written\n", std::string(to_string(p.status)).c_str());
     }
 
@@ -249,6 +301,11 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
                 const auto moved = std::count(p.refined->moved.begin(), p.refined->moved.end(), 1);
                 std::printf("refined        %.2f m on the grid, %ld standpoints moved (bounds are the grid's)\n",
                             p.refined->tour_length_grid, static_cast<long>(moved));
+            }
+            if (g.parameters.coverage_tolerance > 0) {
+                const auto u = geometry::unobserved(g.segments, g.candidates.size(), p.standpoints);
+                std::printf("unobserved     %.4f m in %d stretches, the longest %.4f m (tolerance %g m)\n", u.total, u.count,
+                            u.longest, g.parameters.coverage_tolerance);
             }
             std::printf("registration   %zu links, redundancy %d\n", p.registration.size(), p.redundancy);
             std::printf("optimal        %s (gap %.4g)\n", p.optimal ? "yes" : "no", p.gap);
