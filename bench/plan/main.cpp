@@ -2,12 +2,17 @@
 // length, proven gap, auto's stage per method) and a table of redundancy 1 vs 2 (up to K).
 // usage: scanplan_bench_plan [--time-limit S] [--max-candidates N] [--methods a,b] [--max-redundancy K] [SCENE.geojson ...]
 //   methods: twostep, onestep, localsearch, ls+onestep (the default four) and auto; --max-redundancy 0 skips the second table
+//        scanplan_bench_plan --tolerances 0,0.02,0.05 [--time-limit S] [--max-candidates N] [SCENE.geojson ...]
+//   only the coverage-tolerance table: TwoStep per scene and tolerance (standpoints, tour, proven, time, rows)
 #include <scanplan/geometry/compute_scene_geometry.hpp>
+#include <scanplan/geometry/coverage_tolerance.hpp>
 #include <scanplan/graph/algorithms.hpp>
 #include <scanplan/io/scene.hpp>
+#include <scanplan/scan/detail/coverage_rows.hpp>
 #include <scanplan/scan/planner.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -33,17 +38,52 @@ std::string gap_of(const scanplan::scan::plan& p) {
     return buf;
 }
 
+/// The coverage-tolerance table: TwoStep at each tolerance on one geometry per scene.
+void tolerance_table(const std::vector<std::string>& files, const std::vector<double>& tolerances, double time_limit,
+                     int max_candidates) {
+    std::printf("Coverage tolerance (TwoStep, time limit %.0f s per run; rows = wall coverage rows before / after\n"
+                "dropping implied rows; longest / total = unobserved coverable wall of the plan)\n", time_limit);
+    std::printf("%-14s %6s %8s %7s %8s %7s %4s %5s %9s %6s %7s %8s %8s\n", "scene", "cands", "segments", "t [m]", "rows",
+                "reduced", "sp", "bound", "tour [m]", "proven", "s", "longest", "total");
+    for (const auto& f : files) {
+        const auto s = scanplan::io::read_scene(f);
+        auto g = scanplan::geometry::compute_scene_geometry(s.description);
+        const int n = static_cast<int>(g.candidates.size());
+        if (n > max_candidates) continue;
+        const std::string name = std::filesystem::path(f).stem().string();
+        for (double t : tolerances) {
+            g.parameters.coverage_tolerance = t;
+            const std::size_t rows = scanplan::geometry::tolerance_rows(g.segments, t).size();
+            const std::size_t reduced = scanplan::scan::detail::reduced_rows(scanplan::geometry::tolerance_rows(g.segments, t)).size();
+            scanplan::scan::plan_options opt;
+            opt.method = "twostep";
+            opt.closed_tour = g.parameters.tour != "open";
+            opt.lim.time_limit_s = time_limit;
+            const auto p = scanplan::scan::solve_plan(g, opt);
+            const auto u = scanplan::geometry::unobserved(g.segments, g.candidates.size(), p.standpoints);
+            std::printf("%-14s %6d %8zu %7.3f %8zu %7zu %4zu %5.0f %9.2f %6s %7.1f %8.4f %8.4f\n", name.c_str(), n, g.segments.size(), t,
+                        rows, reduced, p.standpoints.size(), std::ceil(p.bound_standpoints - 1e-6), p.tour_length,
+                        p.optimal ? "yes" : "no", p.time_s, u.longest, u.total);
+            std::fflush(stdout);
+        }
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
     double time_limit = 600.0;
     int max_candidates = 660, max_redundancy = 2;
     std::vector<std::string> methods = {"twostep", "onestep", "localsearch", "ls+onestep"}, files;
+    std::vector<double> tolerances;
     for (int k = 1; k < argc; ++k) {
         if (std::strcmp(argv[k], "--time-limit") == 0 && k + 1 < argc) time_limit = std::stod(argv[++k]);
         else if (std::strcmp(argv[k], "--max-candidates") == 0 && k + 1 < argc) max_candidates = std::stoi(argv[++k]);
         else if (std::strcmp(argv[k], "--max-redundancy") == 0 && k + 1 < argc) max_redundancy = std::stoi(argv[++k]);
-        else if (std::strcmp(argv[k], "--methods") == 0 && k + 1 < argc) {
+        else if (std::strcmp(argv[k], "--tolerances") == 0 && k + 1 < argc) {
+            std::stringstream ss(argv[++k]);
+            for (std::string t; std::getline(ss, t, ',');) tolerances.push_back(std::stod(t));
+        } else if (std::strcmp(argv[k], "--methods") == 0 && k + 1 < argc) {
             methods.clear();
             std::stringstream ss(argv[++k]);
             for (std::string m; std::getline(ss, m, ',');) methods.push_back(m);
@@ -53,6 +93,10 @@ int main(int argc, char** argv) {
         for (const auto& e : std::filesystem::directory_iterator(SCANPLAN_SCENES))
             if (e.path().extension() == ".geojson") files.push_back(e.path().string());
         std::sort(files.begin(), files.end());
+    }
+    if (!tolerances.empty()) {
+        tolerance_table(files, tolerances, time_limit, max_candidates);
+        return 0;
     }
     std::printf("Table 2 (time limit %.0f s per method; LocalSearch np=2, i=2)\n", time_limit);
     std::printf("%-14s %6s", "scene", "cands");
