@@ -19,6 +19,13 @@ doctest_discover_tests(scanplan_tests ADD_LABELS 1)
 
 add_subdirectory(geometry)
 
+# GIS tools read the CLI's plans (GDAL's ogrinfo: SRS and extent; GPX driver) and the HTML
+# report is self-contained: tests/gis/gis_test.sh, in the default suite (gdal-bin, install-deps.sh).
+if(TARGET scanplan_cli)
+  add_test(NAME gis.plan_read_by_gdal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gis/gis_test.sh $<TARGET_FILE:scanplan_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(gis.plan_read_by_gdal PROPERTIES LABELS gis TIMEOUT 600)
+endif()
+
 # libFuzzer targets for the readers (clang only; scripts/fuzz.sh builds and runs them).
 option(SCANPLAN_BUILD_FUZZERS "Build the libFuzzer targets in tests/fuzz (needs clang)" OFF)
 if(SCANPLAN_BUILD_FUZZERS)
