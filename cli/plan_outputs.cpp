@@ -175,6 +175,7 @@ std::string progress_svg(const std::vector<progress_point>& pts) {
             }
         }
         if (last) inc += num(X(t1), 1) + "," + num(Y(*last), 1);
+        bound += num(X(t1), 1) + "," + num(Y(v.back().bound), 1); // held to the end (one point draws nothing)
         os << "<polyline fill=\"none\" stroke=\"#c05000\" stroke-width=\"2\" stroke-dasharray=\"5 3\" points=\"" << bound << "\"/>\n";
         if (!inc.empty()) os << "<polyline fill=\"none\" stroke=\"#1f4e9c\" stroke-width=\"2\" points=\"" << inc << "\"/>\n";
         os << "</svg>\n";

@@ -24,6 +24,10 @@ add_subdirectory(geometry)
 if(TARGET scanplan_cli)
   add_test(NAME gis.plan_read_by_gdal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gis/gis_test.sh $<TARGET_FILE:scanplan_cli> ${PROJECT_SOURCE_DIR})
   set_tests_properties(gis.plan_read_by_gdal PROPERTIES LABELS gis TIMEOUT 600)
+  # Headless Chromium renders the report (not blank, one route row per standpoint); skipped without chromium.
+  add_test(NAME gis.report_rendered_by_chromium
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gis/report_chromium_test.sh $<TARGET_FILE:scanplan_cli> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(gis.report_rendered_by_chromium PROPERTIES LABELS gis TIMEOUT 600 SKIP_RETURN_CODE 77)
 endif()
 
 # libFuzzer targets for the readers (clang only; scripts/fuzz.sh builds and runs them).
