@@ -165,9 +165,11 @@ std::string progress_svg(const std::vector<progress_point>& pts) {
            << "<text x=\"" << W - R << "\" y=\"" << H - B + 16 << "\" font-size=\"11\" text-anchor=\"end\">" << num(t1, 2)
            << " s</text>\n";
         std::string bound, inc;
-        std::optional<double> last;
-        for (const auto& q : v) {
+        std::optional<double> last, last_bound;
+        for (const auto& q : v) { // steps: a value holds until the next line
+            if (last_bound) bound += num(X(q.seconds), 1) + "," + num(Y(*last_bound), 1) + " ";
             bound += num(X(q.seconds), 1) + "," + num(Y(q.bound), 1) + " ";
+            last_bound = q.bound;
             if (q.has_incumbent) {
                 if (last) inc += num(X(q.seconds), 1) + "," + num(Y(*last), 1) + " ";
                 inc += num(X(q.seconds), 1) + "," + num(Y(q.incumbent), 1) + " ";
@@ -231,7 +233,9 @@ void write_report_file(const std::string& path, const scan::plan& p, const geome
           "h2{margin-top:1.2em}.map svg{max-width:100%;height:auto}\n</style>\n</head>\n<body>\n"
        << "<h1>Survey plan: " << esc(in.title) << "</h1>\n";
     const auto& s = in.summary;
-    auto sv = [&](const char* key) { return s.contains(key) ? s[key].dump() : std::string("-"); };
+    auto sv = [&](const char* key, int digits) {
+        return s.contains(key) && s[key].is_number() ? num(s[key].get<double>(), digits) : std::string("-");
+    };
     os << "<table id=\"summary\">\n"
        << "<tr><th class=\"l\">scene</th><td class=\"l\">" << esc(in.scene_file) << "</td></tr>\n"
        << "<tr><th class=\"l\">coordinates</th><td class=\"l\">" << esc(frame_text) << "</td></tr>\n"
@@ -241,10 +245,10 @@ void write_report_file(const std::string& path, const scan::plan& p, const geome
        << ")</td></tr>\n"
        << "<tr><th class=\"l\">tour length</th><td>" << num(p.tour_length, 2) << " m, " << (p.closed_tour ? "closed" : "open")
        << " (lower bound " << num(p.bound_tour_length, 2) << " m)</td></tr>\n"
-       << "<tr><th class=\"l\">optimal</th><td>" << (p.optimal ? "yes" : "no") << " (gap " << esc(sv("gap")) << ")</td></tr>\n"
+       << "<tr><th class=\"l\">optimal</th><td>" << (p.optimal ? "yes" : "no") << " (gap " << esc(sv("gap", 4)) << ")</td></tr>\n"
        << "<tr><th class=\"l\">uncoverable wall</th><td>" << num(g.uncoverable_length, 3) << " m</td></tr>\n"
-       << "<tr><th class=\"l\">unobserved wall</th><td>" << esc(sv("unobserved_length")) << " m, longest stretch "
-       << esc(sv("longest_unobserved")) << " m</td></tr>\n"
+       << "<tr><th class=\"l\">unobserved wall</th><td>" << esc(sv("unobserved_length", 4)) << " m, longest stretch "
+       << esc(sv("longest_unobserved", 4)) << " m</td></tr>\n"
        << "<tr><th class=\"l\">solve time</th><td>" << num(p.time_s, 2) << " s</td></tr>\n</table>\n";
     os << "<h2>Map</h2>\n<div class=\"map\">\n" << inline_svg(p, g, in.title) << "</div>\n";
     os << "<h2>Route</h2>\n<table id=\"route\">\n<tr><th>#</th><th>candidate</th><th>x</th><th>y</th><th>leg [m]</th>"
@@ -275,7 +279,11 @@ void write_report_file(const std::string& path, const scan::plan& p, const geome
             os << "<tr><th class=\"l\">" << esc(k) << "</th><td>" << esc(v.is_string() ? v.get<std::string>() : v.dump()) << "</td></tr>\n";
     os << "</table>\n<h2>Solver progress</h2>\n";
     if (in.progress.empty()) os << "<p>No branch-and-cut progress was logged (the plan was found without a search log).</p>\n";
-    else os << "<div id=\"progress\">\n" << progress_svg(in.progress) << "</div>\n";
+    else
+        os << "<p>Each branch-and-cut run of the solve (the standpoint count, then the tour) as its log shows it: the "
+              "incumbent and the run's own bound over the seconds since the solve started. The lower bounds in the summary "
+              "above may be stronger (a tour bound computed beside the search).</p>\n<div id=\"progress\">\n"
+           << progress_svg(in.progress) << "</div>\n";
     os << "</body>\n</html>\n";
     const std::string text = os.str();
     io::detail::write_file_atomically(path, "report.write", [&](std::ostream& out) { out << text; });

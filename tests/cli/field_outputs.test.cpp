@@ -127,6 +127,43 @@ TEST_CASE("plan --gpx: refused without a CRS; with one, a waypoint per standpoin
     CHECK(std::abs(std::stod(m[2].str()) - 3.313558) < 0.00034);
 }
 
+TEST_CASE("plan of a lon/lat scene: no crs member in the plan, and the GPX waypoints are the plan's own lon/lat") {
+    // A 24 x 12 m room near 10.07 E, 48.135 N (0.00032 degrees of longitude, 0.000108 of latitude).
+    const scanplan::test::temp_dir dir;
+    {
+        std::ofstream f(dir.file("lonlat.geojson"));
+        f << R"({"type": "FeatureCollection", "name": "lonlat_room", "parameters": {"grid_size": 2.0, "max_range": 30.0,
+          "min_wall_overlap": 4.0, "min_floor_overlap": 4.0}, "features": [{"type": "Feature",
+          "properties": {"role": "boundary", "observe": true}, "geometry": {"type": "Polygon", "coordinates":
+          [[[10.07, 48.135], [10.07032, 48.135], [10.07032, 48.135108], [10.07, 48.135108], [10.07, 48.135]]]}}]})";
+    }
+    const auto r = cli("plan " + dir.file("lonlat.geojson") + " --method twostep --quiet -o " + dir.file("plan.geojson") +
+                       " --gpx " + dir.file("route.gpx"));
+    INFO(r.err);
+    REQUIRE(r.exit_code == 0);
+    const auto plan = nlohmann::json::parse(slurp(dir.file("plan.geojson")));
+    CHECK_FALSE(plan.contains("crs"));
+    CHECK_FALSE(plan.contains("crs_units"));
+    std::vector<std::pair<double, double>> standpoints;
+    for (const auto& f : plan["features"])
+        if (f["properties"]["role"] == "standpoint")
+            standpoints.emplace_back(f["geometry"]["coordinates"][0].get<double>(), f["geometry"]["coordinates"][1].get<double>());
+    REQUIRE_FALSE(standpoints.empty());
+    const std::string gpx = slurp(dir.file("route.gpx"));
+    const std::regex wpt(R"re(<wpt lat="([-0-9.]+)" lon="([-0-9.]+)")re");
+    std::size_t k = 0;
+    for (auto it = std::sregex_iterator(gpx.begin(), gpx.end(), wpt); it != std::sregex_iterator(); ++it, ++k) {
+        REQUIRE(k < standpoints.size());
+        CHECK(std::stod((*it)[2].str()) == doctest::Approx(standpoints[k].first).epsilon(1e-9));
+        CHECK(std::stod((*it)[1].str()) == doctest::Approx(standpoints[k].second).epsilon(1e-9));
+    }
+    CHECK(k == standpoints.size());
+    // --crs cannot name a projected CRS for it.
+    const auto refused = cli("plan " + dir.file("lonlat.geojson") + " --quiet --crs EPSG:28992");
+    CHECK(refused.exit_code == 2);
+    CHECK(refused.err.find("longitude/latitude") != std::string::npos);
+}
+
 TEST_CASE("plan: a progress line per geometry stage with its share done") {
     const auto r = cli("plan --method twostep");
     REQUIRE(r.exit_code == 0);
