@@ -5,6 +5,7 @@
 #include "geometry/candidate_grid.hpp"
 #include "geometry/compute_scene_geometry.hpp"
 #include "geometry/coverage_segments.hpp"
+#include "geometry/coverage_tolerance.hpp"
 #include "geometry/feasible_parameters.hpp"
 #include "geometry/floor_faces.hpp"
 #include "geometry/geometry_tolerances.hpp"
