@@ -127,12 +127,21 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
         throw args::usage(std::string("plan needs a scene file (this build bundles no default scene)\n") + plan_usage);
 #endif
     }
-    const std::string method = a.get("--method").value_or("auto");
-    if (!detail::is_one_of(method, {"auto", "onestep", "twostep", "localsearch", "ls+onestep"}))
-        throw args::usage("flag --method expects auto, onestep, twostep, localsearch or ls+onestep, got '" + method + "'");
-    const std::string formulation = a.get("--formulation").value_or("default");
-    if (!detail::is_one_of(formulation, {"default", "paper"}))
-        throw args::usage("flag --formulation expects default or paper, got '" + formulation + "'");
+    // Parsed once, by the library's parsers (scan/method.hpp); the CLI words the error as a flag's.
+    const std::string method_name = a.get("--method").value_or("auto");
+    const std::string formulation_name = a.get("--formulation").value_or("default");
+    scan::plan_method method{};
+    scan::plan_formulation formulation{};
+    try {
+        method = scan::parse_method(method_name);
+    } catch (const invalid_argument&) {
+        throw args::usage("flag --method expects auto, onestep, twostep, localsearch or ls+onestep, got '" + method_name + "'");
+    }
+    try {
+        formulation = scan::parse_formulation(formulation_name);
+    } catch (const invalid_argument&) {
+        throw args::usage("flag --formulation expects default or paper, got '" + formulation_name + "'");
+    }
     const double time_limit = a.number("--time-limit", std::numeric_limits<double>::infinity(), true);
     const double seed = a.number("--seed", 0);
     if (seed < 0 || seed != std::floor(seed) || seed > 4294967295.0) throw args::usage("flag --seed expects a non-negative integer");
@@ -175,7 +184,7 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
         for (const auto& w : g.warnings) std::fprintf(stderr, "scanplan: warning: %s\n", w.c_str());
         std::fprintf(stderr, "scanplan: geometry: %zu candidates, %zu coverage segments, %zu registrability edges, %.2f m uncoverable (%.2f s)\n",
                      g.candidates.size(), g.segments.size(), g.registrability.size(), g.uncoverable_length, g.seconds.total);
-        std::fprintf(stderr, "scanplan: planning with %s ...\n", method.c_str());
+        std::fprintf(stderr, "scanplan: planning with %s ...\n", method_name.c_str());
     }
 
     scan::plan_options opt;
@@ -210,7 +219,6 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
     if (!(refine_radius >= 0) || !std::isfinite(refine_radius)) throw args::usage("flag --refine-radius expects a length >= 0");
     if (detail::export_models(a, file, g, opt, quiet)) return exit_ok;
     scan::plan p = a.has("--import-solution") ? detail::imported_plan(a, g, opt) : scan::solve_plan(g, opt);
-    if (p.method.empty()) p.method = method;
     if (is_limit(p.status)) p.optimal = false;
 
     const bool infeasible = p.status == termination::infeasible;
@@ -269,7 +277,7 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
         std::cout << summary.dump() << "\n";
     } else {
         std::printf("scene          %s (%s)\n", scene.name.c_str(), file.c_str());
-        std::printf("method         %s (formulation %s)%s\n", p.method.c_str(), formulation.c_str(),
+        std::printf("method         %s (formulation %s)%s\n", std::string(scan::to_string(p.method)).c_str(), formulation_name.c_str(),
                     p.stage.empty() ? "" : (", plan from " + p.stage).c_str());
         if (!p.stages.empty()) {
             std::string line;

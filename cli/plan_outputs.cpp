@@ -240,7 +240,7 @@ void write_report_file(const std::string& path, const scan::plan& p, const geome
        << "<tr><th class=\"l\">scene</th><td class=\"l\">" << esc(in.scene_file) << "</td></tr>\n"
        << "<tr><th class=\"l\">coordinates</th><td class=\"l\">" << esc(frame_text) << "</td></tr>\n"
        << "<tr><th class=\"l\">status</th><td class=\"l\">" << esc(s.value("status", std::string())) << "</td></tr>\n"
-       << "<tr><th class=\"l\">method</th><td class=\"l\">" << esc(p.method) << "</td></tr>\n"
+       << "<tr><th class=\"l\">method</th><td class=\"l\">" << esc(std::string(scan::to_string(p.method))) << "</td></tr>\n"
        << "<tr><th class=\"l\">standpoints</th><td>" << n << " (lower bound " << num(std::ceil(p.bound_standpoints - 1e-6), 0)
        << ")</td></tr>\n"
        << "<tr><th class=\"l\">tour length</th><td>" << num(p.tour_length, 2) << " m, " << (p.closed_tour ? "closed" : "open")

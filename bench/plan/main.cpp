@@ -32,7 +32,7 @@ int bridges_of(const scanplan::scan::plan& p, int n) {
 /// "proven" gap of a plan: 0 when both levels are proven, the last level's relative gap otherwise, "-" for heuristics.
 std::string gap_of(const scanplan::scan::plan& p) {
     if (p.optimal) return "0";
-    if (p.method == "localsearch") return "-";
+    if (p.method == scanplan::scan::plan_method::localsearch) return "-";
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.1f%%", 100.0 * p.gap);
     return buf;
@@ -56,7 +56,7 @@ void tolerance_table(const std::vector<std::string>& files, const std::vector<do
             const std::size_t rows = scanplan::geometry::tolerance_rows(g.segments, t).size();
             const std::size_t reduced = scanplan::scan::detail::reduced_rows(scanplan::geometry::tolerance_rows(g.segments, t)).size();
             scanplan::scan::plan_options opt;
-            opt.method = "twostep";
+            opt.method = scanplan::scan::plan_method::twostep;
             opt.closed_tour = g.parameters.tour != "open";
             opt.lim.time = scanplan::budget::after_seconds(time_limit);
             const auto p = scanplan::scan::solve_plan(g, opt);
@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
         std::vector<scanplan::scan::plan> plans;
         for (const auto& m : methods) {
             scanplan::scan::plan_options opt;
-            opt.method = m;
+            opt.method = scanplan::scan::parse_method(m);
             opt.closed_tour = g.parameters.tour != "open";
             opt.lim.time = scanplan::budget::after_seconds(time_limit);
             plans.push_back(scanplan::scan::solve_plan(g, opt));
@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
         rows.emplace_back(name, std::vector<redundancy_cell>{});
         for (int k = 1; k <= max_redundancy; ++k) {
             scanplan::scan::plan_options opt;
-            opt.method = "twostep";
+            opt.method = scanplan::scan::plan_method::twostep;
             opt.lim.time = scanplan::budget::after_seconds(time_limit);
             opt.redundancy = k;
             const auto p = scanplan::scan::solve_plan(g, opt);

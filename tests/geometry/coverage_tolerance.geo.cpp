@@ -103,7 +103,7 @@ TEST_CASE("coverage tolerance on a room with columns: TwoStep's count equals bru
         REQUIRE(best <= n);
         geo.parameters.coverage_tolerance = t;
         scan::plan_options opt;
-        opt.method = "twostep";
+        opt.method = scan::plan_method::twostep;
         const scan::plan p = scan::solve_plan(geo, opt);
         REQUIRE(p.status == termination::optimal);
         CHECK(static_cast<int>(p.standpoints.size()) == best);

@@ -136,7 +136,7 @@ TEST_CASE("plans on waterloo_a: every method and redundancy 1, 2 and 3 pass the 
 TEST_CASE("the default and paper formulations agree on waterloo_c's fewest standpoints") {
     const auto& geo = scene("waterloo_c");
     scan::plan_options def, paper;
-    paper.formulation = "paper";
+    paper.formulation = scan::plan_formulation::paper;
     def.lim.time = budget::after_seconds(60.0);
     const scan::plan a = scan::solve_plan(geo, def);
     paper.lim.time = budget::after_seconds(60.0);
@@ -159,7 +159,7 @@ TEST_CASE("open routes on waterloo_c: TwoStep and LocalSearch paths") {
     opt.lim.time = budget::after_seconds(30.0);
     const scan::plan two = scan::solve_plan(geo, opt);
     check_plan(geo, two, 1, false);
-    opt.method = "localsearch";
+    opt.method = scan::plan_method::localsearch;
     opt.lim.time = budget::after_seconds(30.0);
     const scan::plan ls = scan::solve_plan(geo, opt);
     check_plan(geo, ls, 1, false);
@@ -240,7 +240,7 @@ TEST_CASE("observe_floor on small_office: the floor faces and the plans, checked
     const scan::plan base = scan::solve_plan(walls_only, opt);
     for (const char* method : {"twostep", "onestep"}) {
         CAPTURE(method);
-        opt.method = method;
+        opt.method = scan::parse_method(method);
         opt.lim.time = budget::after_seconds(60);
         const scan::plan p = scan::solve_plan(geo, opt);
         check_plan(geo, p, 1, true);

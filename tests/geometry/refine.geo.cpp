@@ -125,7 +125,7 @@ TEST_CASE("refinement in a corridor reaches the optimum computed by hand and nev
     const auto desc = corridor();
     const auto geo = g::compute_scene_geometry(desc);
     scan::plan_options one;
-    one.method = "onestep";
+    one.method = scan::plan_method::onestep;
     const scan::plan grid = scan::solve_plan(geo, one);
     REQUIRE(grid.optimal);
     REQUIRE(grid.standpoints.size() == 2);
@@ -150,7 +150,7 @@ TEST_CASE("refinement with a radius too small to matter, and with fixed standpoi
     const auto desc = corridor();
     const auto geo = g::compute_scene_geometry(desc);
     scan::plan_options one;
-    one.method = "onestep";
+    one.method = scan::plan_method::onestep;
     scan::plan p = scan::solve_plan(geo, one);
     REQUIRE(p.standpoints.size() == 2);
     const auto links = p.registration.size();

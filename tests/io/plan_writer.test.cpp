@@ -62,7 +62,7 @@ geo::scene_geometry tiny_geometry() {
 
 scanplan::scan::plan tiny_plan() {
     scanplan::scan::plan p;
-    p.method = "onestep";
+    p.method = scanplan::scan::plan_method::onestep;
     p.status = scanplan::termination::optimal;
     p.standpoints = {0, 1, 2};
     p.registration = {{0, 1, 30, 30}, {1, 2, 25, 25}};
@@ -235,7 +235,7 @@ TEST_CASE("plan GeoJSON: an infeasible plan has no standpoints, a reason, a conf
     g.registrability = {{0, 1, 1.0, 30, 30}};
     g.fixed.clear();
     scanplan::scan::plan p;
-    p.method = "twostep";
+    p.method = scanplan::scan::plan_method::twostep;
     p.status = scanplan::termination::infeasible;
     const auto j = write(p, g);
     CHECK(with_role(j, "standpoint").empty());
@@ -413,7 +413,7 @@ TEST_CASE("plan diagnosis under the normals rule: the hint is its own parameters
 
     // In the summary: feasible_overlaps null, feasible_parameters with the hint.
     scanplan::scan::plan p;
-    p.method = "twostep";
+    p.method = scanplan::scan::plan_method::twostep;
     p.status = scanplan::termination::infeasible;
     const auto s = io::plan_summary(p, g, params(), &d);
     CHECK(s["feasible_overlaps"].is_null());
@@ -515,7 +515,7 @@ TEST_CASE("plan SVG: numbered standpoints, route, dashed registration and a lege
     CHECK(svg.find("plan from stage") == std::string::npos); // not an auto plan
 
     scanplan::scan::plan from_auto = tiny_plan(); // auto's legend names the stage that produced the plan
-    from_auto.method = "auto";
+    from_auto.method = scanplan::scan::plan_method::automatic;
     from_auto.stage = "localsearch";
     std::ostringstream a;
     io::write_plan_svg(a, from_auto, g);
@@ -523,7 +523,7 @@ TEST_CASE("plan SVG: numbered standpoints, route, dashed registration and a lege
     CHECK(a.str().find("plan from stage: localsearch") != std::string::npos);
 
     scanplan::scan::plan inf;
-    inf.method = "onestep";
+    inf.method = scanplan::scan::plan_method::onestep;
     inf.status = scanplan::termination::infeasible;
     std::ostringstream t;
     io::write_plan_svg(t, inf, g);

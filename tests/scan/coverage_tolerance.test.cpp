@@ -41,7 +41,7 @@ geometry::scene_geometry wall_scene(const std::vector<piece>& pieces, double tol
 
 int two_step_count(const geometry::scene_geometry& g) {
     scan::plan_options opt;
-    opt.method = "twostep";
+    opt.method = scan::plan_method::twostep;
     const scan::plan p = scan::solve_plan(g, opt);
     REQUIRE(p.status == termination::optimal);
     REQUIRE(p.optimal);

@@ -60,7 +60,7 @@ TEST_CASE("the exported model solves to OneStep's optimum (known answers, closed
     for (bool closed : {true, false}) {
         CAPTURE(closed);
         scan::plan_options opt;
-        opt.method = "onestep";
+        opt.method = scan::plan_method::onestep;
         opt.closed_tour = closed;
         const auto s = solve_exported(g, opt);
         CHECK(s.em.weight == 100.0); // 1 + 12 * hypot(3, 2) = 44.3 -> 100

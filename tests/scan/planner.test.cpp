@@ -187,8 +187,8 @@ TEST_CASE("redundancy 2 and 3 give the brute-force optimum of Definition 1 (TwoS
                 CAPTURE(method);
                 scan::plan_options opt;
                 opt.redundancy = k;
-                opt.method = method;
-                opt.formulation = formulation;
+                opt.method = scan::parse_method(method);
+                opt.formulation = scan::parse_formulation(formulation);
                 const scan::plan p = scan::solve_plan(g, opt);
                 REQUIRE(p.status == termination::optimal);
                 CHECK(p.redundancy == k);
@@ -235,7 +235,7 @@ TEST_CASE("a redundancy no set of standpoints reaches is reported infeasible, wi
         CAPTURE(formulation);
         scan::plan_options opt;
         opt.redundancy = 4;
-        opt.formulation = formulation;
+        opt.formulation = scan::parse_formulation(formulation);
         const scan::plan p = scan::solve_plan(g, opt);
         CHECK(p.status == termination::infeasible);
         CHECK(p.standpoints.empty());
@@ -274,7 +274,19 @@ TEST_CASE("an open tour is a path, and an impossible scene is infeasible with a 
     CHECK(q.status == termination::infeasible);
     CHECK_FALSE(q.reason.empty());
     CHECK(q.standpoints.empty());
-    CHECK_THROWS_AS(scan::solve_plan(g, scan::plan_options{"anneal"}), scanplan::invalid_argument);
+}
+
+TEST_CASE("methods and formulations: parsed once from their names, written back the same") {
+    for (const char* name : {"auto", "onestep", "twostep", "localsearch", "ls+onestep"}) {
+        CAPTURE(std::string(name));
+        CHECK(scan::to_string(scan::parse_method(name)) == name);
+    }
+    CHECK(scan::parse_method("ls+onestep") == scan::plan_method::ls_onestep);
+    CHECK(scan::parse_method("auto") == scan::plan_method::automatic);
+    CHECK(scan::to_string(scan::parse_formulation("default")) == "default");
+    CHECK(scan::parse_formulation("paper") == scan::plan_formulation::paper);
+    for (const char* bad : {"anneal", "", "Auto", "two step"}) CHECK_THROWS_AS(scan::parse_method(bad), scanplan::invalid_argument);
+    CHECK_THROWS_AS(scan::parse_formulation("flow"), scanplan::invalid_argument);
 }
 
 TEST_CASE("OneStep gives the brute-force optimum: fewest standpoints, then the shortest tour") {
@@ -284,7 +296,7 @@ TEST_CASE("OneStep gives the brute-force optimum: fewest standpoints, then the s
                                                                         {{0}, {3}}}) { // the last: every candidate off the bottom row is only in longer tours
         const auto g = grid_scene(rows, true);
         scan::plan_options one;
-        one.method = "onestep";
+        one.method = scan::plan_method::onestep;
         const scan::plan p = scan::solve_plan(g, one);
         REQUIRE(p.status == termination::optimal);
         const auto [k, tour] = brute_force(g);
@@ -305,8 +317,8 @@ TEST_CASE("the paper formulation (flow connectivity, lazy subtours) gives the sa
         const auto [k, tour] = brute_force(g);
         for (const char* method : {"twostep", "onestep"}) {
             scan::plan_options paper;
-            paper.method = method;
-            paper.formulation = "paper";
+            paper.method = scan::parse_method(method);
+            paper.formulation = scan::plan_formulation::paper;
             const scan::plan p = scan::solve_plan(g, paper);
             REQUIRE(p.status == termination::optimal);
             CHECK(static_cast<int>(p.standpoints.size()) == k);
@@ -323,7 +335,7 @@ TEST_CASE("LocalSearch: a valid plan, never longer than TwoStep's; LS+OneStep re
         two.closed_tour = closed;
         const scan::plan t = scan::solve_plan(g, two);
         scan::plan_options ls = two;
-        ls.method = "localsearch";
+        ls.method = scan::plan_method::localsearch;
         ls.seed = 7;
         const scan::plan l = scan::solve_plan(g, ls);
         CHECK(l.status == termination::feasible);
@@ -332,10 +344,10 @@ TEST_CASE("LocalSearch: a valid plan, never longer than TwoStep's; LS+OneStep re
         CHECK(l.standpoints.size() <= t.standpoints.size());
         CHECK(l.tour_length <= t.tour_length + 1e-9);
         scan::plan_options both = two;
-        both.method = "ls+onestep";
+        both.method = scan::plan_method::ls_onestep;
         const scan::plan o = scan::solve_plan(g, both);
         scan::plan_options one = two;
-        one.method = "onestep";
+        one.method = scan::plan_method::onestep;
         const scan::plan p = scan::solve_plan(g, one);
         REQUIRE(o.status == termination::optimal);
         CHECK(o.optimal);
@@ -354,7 +366,7 @@ TEST_CASE("dominance presolve keeps the optimum: a candidate that sees less than
     CHECK(static_cast<int>(p.standpoints.size()) == k);
     check_valid_plan(g, p);
     scan::plan_options paper;
-    paper.formulation = "paper";
+    paper.formulation = scan::plan_formulation::paper;
     CHECK(scan::solve_plan(g, paper).standpoints.size() == p.standpoints.size());
 }
 
@@ -413,7 +425,7 @@ TEST_CASE("TwoStep's count equals brute force on random covering instances (domi
         const auto [k, tour] = brute_force(g);
         for (const char* formulation : {"default", "paper"}) {
             scan::plan_options opt;
-            opt.formulation = formulation;
+            opt.formulation = scan::parse_formulation(formulation);
             const scan::plan p = scan::solve_plan(g, opt);
             REQUIRE(p.status == termination::optimal);
             CHECK(static_cast<int>(p.standpoints.size()) == k);
@@ -429,7 +441,7 @@ namespace {
 /// LocalSearch, then OneStep; exactly one of them (named by plan::stage)
 /// produced the plan.
 void check_stages(const scan::plan& p) {
-    CHECK(p.method == "auto");
+    CHECK(p.method == scan::plan_method::automatic);
     REQUIRE(p.stages.size() >= 3);
     REQUIRE(p.stages.size() <= 5);
     CHECK(p.stages[0].name == "twostep");
@@ -514,7 +526,7 @@ TEST_CASE("auto gives the brute-force optimum on the grid scenes, proven, never 
             const auto [k, tour] = brute_force(g);
             REQUIRE(k > 0);
             scan::plan_options opt;
-            opt.method = "auto";
+            opt.method = scan::plan_method::automatic;
             const scan::plan p = scan::solve_plan(g, opt);
             REQUIRE(p.status == termination::optimal);
             CHECK(p.optimal);
@@ -536,7 +548,7 @@ TEST_CASE("auto gives the brute-force optimum on the grid scenes, proven, never 
             for (const char* alone : {"twostep", "localsearch"}) {
                 CAPTURE(alone);
                 scan::plan_options o;
-                o.method = alone;
+                o.method = scan::parse_method(alone);
                 const scan::plan q = scan::solve_plan(g, o);
                 CHECK(p.standpoints.size() <= q.standpoints.size());
                 CHECK(p.tour_length <= q.tour_length + 1e-9);
@@ -548,7 +560,7 @@ TEST_CASE("auto gives the brute-force optimum on the grid scenes, proven, never 
 TEST_CASE("auto with a limit too short for the later stages returns TwoStep's plan, marked as such") {
     const auto g = grid_scene({{0}, {3}, {8}, {11}, {5, 6}}, false);
     scan::plan_options opt;
-    opt.method = "auto";
+    opt.method = scan::plan_method::automatic;
     opt.lim.time = budget::after_seconds(0.0);
     const scan::plan p = scan::solve_plan(g, opt);
     REQUIRE_FALSE(p.standpoints.empty());
@@ -582,7 +594,7 @@ TEST_CASE("auto searches the count again, from the best plan so far, while TwoSt
         if (first.standpoints.empty() || first.bound_standpoints >= first.standpoints.size() - 0.5) continue;
         CAPTURE(instance);
         scan::plan_options opt = two;
-        opt.method = "auto";
+        opt.method = scan::plan_method::automatic;
         std::vector<std::string> log;
         opt.log.sink = [&](std::string_view line) { log.emplace_back(line); };
         const scan::plan p = scan::solve_plan(g, opt);
@@ -612,13 +624,13 @@ TEST_CASE("auto searches the count again, from the best plan so far, while TwoSt
 TEST_CASE("auto stopped (the stop flag) in any stage returns the best plan so far") {
     const auto g = grid_scene({{0}, {3}, {8}, {11}, {5, 6}}, true);
     scan::plan_options two;
-    two.method = "twostep";
+    two.method = scan::plan_method::twostep;
     const scan::plan reference = scan::solve_plan(g, two);
     for (const char* stage : {"twostep", "localsearch", "onestep"}) {
         CAPTURE(stage);
         std::atomic<bool> stop{false};
         scan::plan_options opt;
-        opt.method = "auto";
+        opt.method = scan::plan_method::automatic;
         opt.lim.time = budget::until_stopped(&stop);
         const std::string ready = std::string("auto: stage ") + stage + " started";
         opt.log.sink = [&](std::string_view line) { // what the CLI's SIGINT handler does, as the stage starts
@@ -650,10 +662,10 @@ TEST_CASE("auto skips OneStep beyond its 700 candidates and keeps LocalSearch's 
     const int w = 27;
     const auto g = large_grid_scene(w, 26, {{0}, {3}, {3 * w}, {3 + 3 * w, 4 + 3 * w}});
     scan::plan_options one;
-    one.method = "onestep";
+    one.method = scan::plan_method::onestep;
     CHECK_THROWS_AS(scan::solve_plan(g, one), scanplan::invalid_argument);
     scan::plan_options opt;
-    opt.method = "auto";
+    opt.method = scan::plan_method::automatic;
     const scan::plan p = scan::solve_plan(g, opt);
     REQUIRE_FALSE(p.standpoints.empty());
     check_valid_plan(g, p);
@@ -668,7 +680,7 @@ TEST_CASE("auto skips OneStep beyond its 700 candidates and keeps LocalSearch's 
     CHECK(p.bound_standpoints >= static_cast<double>(p.standpoints.size()) - 0.5); // the count is proven
     CHECK(p.gap > 0.0);
     scan::plan_options two;
-    two.method = "twostep";
+    two.method = scan::plan_method::twostep;
     const scan::plan t = scan::solve_plan(g, two);
     CHECK(p.standpoints.size() == t.standpoints.size());
     CHECK(p.tour_length <= t.tour_length + 1e-9);

@@ -162,7 +162,7 @@ inline void write_plan_svg(std::ostream& os, const scan::plan& p, const geometry
     const double lx = draw_w + 10, lw = legend_px - 20;
     std::vector<std::string> rows;
     if (!opt.title.empty()) rows.push_back(opt.title);
-    rows.push_back(detail::cat({"method: ", p.method}));
+    rows.push_back(detail::cat({"method: ", scan::to_string(p.method)}));
     if (!p.stage.empty()) rows.push_back(detail::cat({"plan from stage: ", p.stage})); // auto: which stage found it
     if (infeasible) {
         rows.push_back("status: infeasible (no plan)");

@@ -316,7 +316,7 @@ inline nlohmann::json plan_summary(const scan::plan& p, const geometry::scene_ge
                                    const infeasibility_diagnosis* diagnosis = nullptr) {
     const bool infeasible = p.status == termination::infeasible;
     nlohmann::json s;
-    s["method"] = p.method;
+    s["method"] = std::string(scan::to_string(p.method));
     s["standpoints"] = infeasible ? 0 : p.standpoints.size();
     s["tour_length"] = infeasible ? 0.0 : p.tour_length;
     s["optimal"] = !infeasible && p.optimal;

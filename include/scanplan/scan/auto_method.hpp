@@ -160,7 +160,7 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
     // Stage 1: TwoStep, the fewest standpoints and the exact tour over them.
     {
         plan_options o = opt;
-        o.method = "twostep";
+        o.method = plan_method::twostep;
         o.lim.time = time.share(auto_two_step_time_share);
         stage_report r;
         r.name = "twostep";
@@ -177,7 +177,7 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
         if (is_limit(two.status) && two.status != termination::interrupted) limited = true;
         stages.push_back(std::move(r));
         if (two.status == termination::infeasible || two.standpoints.empty()) {
-            two.method = "auto";
+            two.method = plan_method::automatic;
             two.stage = "twostep";
             two.stages = std::move(stages);
             two.stages.front().produced = true;
@@ -193,7 +193,7 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
 
     const auto local_search = [&](const plan_options& o) {
         plan_options l = o;
-        l.method = "localsearch";
+        l.method = plan_method::localsearch;
         return solve_local_search(g, l, &best);
     };
     // Stage 2: LocalSearch from TwoStep's plan.
@@ -208,7 +208,7 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
             const std::size_t before = best.standpoints.size();
             const bool improved = run_stage("twostep", time.share(auto_count_time_share), [&](const plan_options& o) {
                 plan_options t = o;
-                t.method = "twostep";
+                t.method = plan_method::twostep;
                 return solve_two_step(g, t, &best);
             });
             if (improved && best.standpoints.size() < before) {
@@ -227,7 +227,7 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
     } else {
         run_stage("onestep", time, [&](const plan_options& o) {
             plan_options t = o;
-            t.method = "onestep";
+            t.method = plan_method::onestep;
             return solve_one_step(g, t, &best);
         });
     }
@@ -237,7 +237,7 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
     const int count = static_cast<int>(out.standpoints.size());
     const bool count_done = count_bound >= count - 0.5;
     tour_proven = tour_proven || out.tour_length <= tour_bound * (1.0 + 1e-9) || out.tour_length == 0.0;
-    out.method = "auto";
+    out.method = plan_method::automatic;
     out.stage = stages[static_cast<std::size_t>(best_stage)].name;
     out.stages = std::move(stages);
     out.nodes = nodes;

@@ -52,7 +52,7 @@ inline plan plan_from_solution(const geometry::scene_geometry& g, const plan_opt
     const int n = static_cast<int>(g.candidates.size());
     const bool open = !opt.closed_tour;
     plan out;
-    out.method = "onestep";
+    out.method = plan_method::onestep;
     out.closed_tour = opt.closed_tour;
     out.redundancy = 1;
     auto fail = [&](std::size_t line, const std::string& why) -> void {

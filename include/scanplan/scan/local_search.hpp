@@ -79,7 +79,7 @@ inline window_result improve_window(const geometry::scene_geometry& g, const std
     const int m = static_cast<int>(cand.size());
     network_problem np;
     np.nodes = m;
-    np.paper = opt.formulation == "paper";
+    np.paper = opt.formulation == plan_formulation::paper;
     np.fixed.assign(m, 0);
     for (int i = 0; i < num_fixed; ++i) np.fixed[i] = 1;
     for (int f : g.fixed)
@@ -191,7 +191,7 @@ inline plan solve_local_search(const geometry::scene_geometry& g, const plan_opt
     detail::check_local_search_options(opt);
     const stopwatch clock;
     plan out = start ? *start : detail::fewest_then_shortest_tour(g, detail::time_share(opt, 0.5), nullptr);
-    out.method = "localsearch";
+    out.method = plan_method::localsearch;
     if (out.standpoints.size() < 2 || out.status == termination::infeasible) {
         out.time_s = clock.elapsed_s();
         return out;

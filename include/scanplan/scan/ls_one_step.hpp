@@ -18,11 +18,11 @@ inline plan solve_ls_one_step(const geometry::scene_geometry& g, const plan_opti
     const plan ls = solve_local_search(g, detail::time_share(opt, 0.5));
     if (ls.standpoints.size() <= 1 || ls.status == termination::infeasible) {
         plan out = ls;
-        out.method = "ls+onestep";
+        out.method = plan_method::ls_onestep;
         return out;
     }
     plan out = solve_one_step(g, opt, &ls);
-    out.method = "ls+onestep";
+    out.method = plan_method::ls_onestep;
     out.nodes += ls.nodes;
     out.time_s = clock.elapsed_s();
     return out;

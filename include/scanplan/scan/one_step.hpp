@@ -48,7 +48,7 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
                                                      std::to_string(n) + " (use --method localsearch or a coarser --grid-size)");
     plan first = start ? *start : detail::fewest_then_shortest_tour(g, detail::time_share(opt, 0.5), nullptr);
     plan out = first;
-    out.method = "onestep";
+    out.method = plan_method::onestep;
     if (first.standpoints.size() <= 1 || first.status == termination::infeasible) {
         out.time_s = clock.elapsed_s();
         return out;

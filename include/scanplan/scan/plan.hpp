@@ -4,6 +4,7 @@
 
 #include "../core/status.hpp"
 #include "../geometry/point.hpp"
+#include "method.hpp"
 
 #include <optional>
 #include <string>
@@ -42,7 +43,7 @@ struct stage_report {
 };
 
 struct plan {
-    std::string method;                        ///< "twostep", "onestep", ..., "auto"
+    plan_method method = plan_method::twostep; ///< the method that made it (to_string: "twostep", ..., "auto")
     termination status = termination::not_solved;
     std::vector<int> standpoints;              ///< candidate ids in route order
     std::vector<registration_link> registration;

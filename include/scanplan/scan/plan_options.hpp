@@ -4,14 +4,15 @@
 
 #include "../core/limits.hpp"
 #include "../core/log.hpp"
+#include "method.hpp"
 
 #include <string>
 
 namespace scanplan::scan {
 
 struct plan_options {
-    std::string method = "twostep";      ///< twostep, onestep, localsearch, ls+onestep or auto (the CLI's default)
-    std::string formulation = "default"; ///< default (cuts at fractional points, reductions, heuristics) or paper
+    plan_method method = plan_method::twostep;              ///< the CLI's default is automatic ("auto")
+    plan_formulation formulation = plan_formulation::standard; ///< "default" or "paper" (scan/method.hpp)
     int redundancy = 1;                  ///< 1 connected, k >= 2 after-pruning-k-edge-connected
     bool closed_tour = true;
     limits lim{};

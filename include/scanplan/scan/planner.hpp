@@ -16,13 +16,13 @@ namespace scanplan::scan {
 
 /// Dispatches on opt.method: twostep, onestep, localsearch, ls+onestep, auto.
 inline plan solve_plan(const geometry::scene_geometry& g, const plan_options& opt) {
-    if (opt.method == "twostep") return solve_two_step(g, opt);
-    if (opt.method == "onestep") return solve_one_step(g, opt);
-    if (opt.method == "localsearch") return solve_local_search(g, opt);
-    if (opt.method == "ls+onestep") return solve_ls_one_step(g, opt);
-    if (opt.method == "auto") return solve_auto(g, opt);
-    throw invalid_argument("scan.method", "unknown method '" + opt.method +
-                                              "' (auto, onestep, twostep, localsearch, ls+onestep)");
+    if (opt.method == plan_method::twostep) return solve_two_step(g, opt);
+    if (opt.method == plan_method::onestep) return solve_one_step(g, opt);
+    if (opt.method == plan_method::localsearch) return solve_local_search(g, opt);
+    if (opt.method == plan_method::ls_onestep) return solve_ls_one_step(g, opt);
+    if (opt.method == plan_method::automatic) return solve_auto(g, opt);
+    throw invalid_argument("scan.method", "unknown method " + std::to_string(static_cast<int>(opt.method)) +
+                                              " (not a plan_method)");
 }
 
 } // namespace scanplan::scan

@@ -24,8 +24,6 @@ inline void check_plan_options(const plan_options& opt) {
     if (opt.redundancy < 1)
         throw invalid_argument("scan.redundancy", "redundancy " + std::to_string(opt.redundancy) +
                                                       " is not a k of after-pruning-k-edge-connectivity (k >= 1)");
-    if (opt.formulation != "default" && opt.formulation != "paper")
-        throw invalid_argument("scan.formulation", "unknown formulation '" + opt.formulation + "' (default or paper)");
 }
 
 /// `opt` with `share` of the time it has left: for a start plan (TwoStep
@@ -44,7 +42,7 @@ inline network_problem scene_network(const geometry::scene_geometry& g, const pl
     np.fixed.assign(np.nodes, 0);
     for (int f : g.fixed) np.fixed[f] = 1;
     np.redundancy = capped_redundancy(opt.redundancy, np.nodes, np.registration);
-    np.paper = opt.formulation == "paper";
+    np.paper = opt.formulation == plan_formulation::paper;
     return np;
 }
 
@@ -115,7 +113,7 @@ inline plan fewest_then_shortest_tour(const geometry::scene_geometry& g, const p
     check_plan_options(opt);
     const stopwatch clock;
     plan out;
-    out.method = "twostep";
+    out.method = plan_method::twostep;
     out.closed_tour = opt.closed_tour;
     out.redundancy = opt.redundancy;
     const int n = static_cast<int>(g.candidates.size());
