@@ -19,19 +19,7 @@ namespace scanplan::cli {
 
 namespace {
 
-std::string esc(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        default: out += c;
-        }
-    }
-    return out;
-}
+std::string esc(const std::string& s) { return io::detail::xml_escape(s); }
 
 std::string num(double v, int digits) {
     char b[64];

@@ -22,6 +22,21 @@ namespace {
 
 using scanplan::test::grid_scene;
 
+/// Random covering rows over grid_scene's 12 candidates: base + rng() % spread rows, each
+/// candidate in a row with probability 1 / one_in (a row left empty gets one random candidate).
+std::vector<std::vector<int>> random_rows(std::mt19937& rng, int base, unsigned spread, unsigned one_in) {
+    std::vector<std::vector<int>> rows;
+    const int num_rows = base + static_cast<int>(rng() % spread);
+    for (int r = 0; r < num_rows; ++r) {
+        std::vector<int> row;
+        for (int v = 0; v < 12; ++v)
+            if (rng() % one_in == 0) row.push_back(v);
+        if (row.empty()) row.push_back(static_cast<int>(rng() % 12));
+        rows.push_back(row);
+    }
+    return rows;
+}
+
 bool connected(const geometry::scene_geometry& g, const std::vector<int>& chosen) {
     if (chosen.size() <= 1) return true;
     std::vector<char> on(g.candidates.size(), 0), seen(g.candidates.size(), 0);
@@ -376,15 +391,7 @@ TEST_CASE("a plan through dominated candidates, each replaced by its kept domina
     std::mt19937 rng(777);
     int replaced_plans = 0;
     for (int instance = 0; instance < 20; ++instance) {
-        std::vector<std::vector<int>> rows;
-        for (int r = 0; r < 3 + static_cast<int>(rng() % 6); ++r) {
-            std::vector<int> row;
-            for (int v = 0; v < 12; ++v)
-                if (rng() % 3 == 0) row.push_back(v);
-            if (row.empty()) row.push_back(static_cast<int>(rng() % 12));
-            rows.push_back(row);
-        }
-        const auto g = grid_scene(rows, instance % 2 == 0);
+        const auto g = grid_scene(random_rows(rng, 3, 6, 3), instance % 2 == 0);
         std::vector<int> dominator;
         const std::vector<char> dropped = scan::detail::dominated_candidates(
             12, scan::detail::reduced_coverage(g), scan::detail::registration_pairs(g), g.fixed, &dominator);
@@ -412,16 +419,7 @@ TEST_CASE("a plan through dominated candidates, each replaced by its kept domina
 TEST_CASE("TwoStep's count equals brute force on random covering instances (dominance presolve, vertex cuts)") {
     std::mt19937 rng(12345);
     for (int instance = 0; instance < 25; ++instance) {
-        std::vector<std::vector<int>> rows;
-        const int num_rows = 3 + static_cast<int>(rng() % 5);
-        for (int r = 0; r < num_rows; ++r) {
-            std::vector<int> row;
-            for (int v = 0; v < 12; ++v)
-                if (rng() % 4 == 0) row.push_back(v);
-            if (row.empty()) row.push_back(static_cast<int>(rng() % 12));
-            rows.push_back(row);
-        }
-        const auto g = grid_scene(rows, instance % 2 == 0);
+        const auto g = grid_scene(random_rows(rng, 3, 5, 4), instance % 2 == 0);
         const auto [k, tour] = brute_force(g);
         for (const char* formulation : {"default", "paper"}) {
             scan::plan_options opt;
@@ -508,15 +506,7 @@ TEST_CASE("auto gives the brute-force optimum on the grid scenes, proven, never 
                                                       {{5}}}; // one standpoint: proven after TwoStep
     std::mt19937 rng(2026);
     for (int instance = 0; instance < 8; ++instance) { // random covering rows, as for TwoStep's count above
-        std::vector<std::vector<int>> rows;
-        for (int r = 0, num_rows = 3 + static_cast<int>(rng() % 4); r < num_rows; ++r) {
-            std::vector<int> row;
-            for (int v = 0; v < 12; ++v)
-                if (rng() % 4 == 0) row.push_back(v);
-            if (row.empty()) row.push_back(static_cast<int>(rng() % 12));
-            rows.push_back(row);
-        }
-        scenes.push_back(rows);
+        scenes.push_back(random_rows(rng, 3, 4, 4));
     }
     for (std::size_t i = 0; i < scenes.size(); ++i) {
         CAPTURE(i);
@@ -579,15 +569,7 @@ TEST_CASE("auto searches the count again, from the best plan so far, while TwoSt
     // instance whose count one node does not prove, so that auto must run its second count search.
     std::mt19937 rng(4242);
     for (int instance = 0; instance < 200; ++instance) {
-        std::vector<std::vector<int>> rows;
-        for (int r = 0; r < 6 + static_cast<int>(rng() % 6); ++r) {
-            std::vector<int> row;
-            for (int v = 0; v < 12; ++v)
-                if (rng() % 4 == 0) row.push_back(v);
-            if (row.empty()) row.push_back(static_cast<int>(rng() % 12));
-            rows.push_back(row);
-        }
-        const auto g = grid_scene(rows, instance % 2 == 0);
+        const auto g = grid_scene(random_rows(rng, 6, 6, 4), instance % 2 == 0);
         scan::plan_options two;
         two.lim.node_limit = 1;
         const scan::plan first = scan::solve_plan(g, two);
