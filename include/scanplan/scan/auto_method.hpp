@@ -113,6 +113,18 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
         }
         return {};
     };
+    /// Records what a stage that ran gave (started at t0).
+    auto record = [&](stage_report r, const plan& p, double t0) {
+        r.ran = true;
+        r.seconds = clock.elapsed_s() - t0;
+        r.status = p.status;
+        r.standpoints = p.status == termination::infeasible ? 0 : static_cast<int>(p.standpoints.size());
+        r.tour_length = r.standpoints ? p.tour_length : 0.0;
+        if (p.status == termination::time_limit) limited = true;
+        nodes += p.nodes;
+        count_bound = std::max(count_bound, p.bound_standpoints);
+        stages.push_back(std::move(r));
+    };
     /// Runs a later stage with budget `b` from the best plan so far; a stage
     /// that throws is recorded and the plan so far kept. True when its plan
     /// became the best.
@@ -128,20 +140,7 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
         const double t0 = clock.elapsed_s();
         try {
             const plan p = solve(o);
-            r.ran = true;
-            r.seconds = clock.elapsed_s() - t0;
-            r.status = p.status;
-            r.standpoints = p.status == termination::infeasible ? 0 : static_cast<int>(p.standpoints.size());
-            r.tour_length = r.standpoints ? p.tour_length : 0.0;
-            if (p.status == termination::time_limit) limited = true;
-            nodes += p.nodes;
-            count_bound = std::max(count_bound, p.bound_standpoints);
-            stages.push_back(std::move(r));
-            if (std::string(name) == "onestep") {
-                // Valid for every plan with at most best's standpoints (the start's), so for the plan returned.
-                tour_bound = p.bound_tour_length;
-                tour_proven = p.optimal;
-            }
+            record(std::move(r), p, t0);
             if (!detail::better_plan(p, best)) return false;
             best = p;
             best_stage = static_cast<int>(stages.size()) - 1;
@@ -160,22 +159,14 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
     // Stage 1: TwoStep, the fewest standpoints and the exact tour over them.
     {
         plan_options o = opt;
-        o.method = plan_method::twostep;
         o.lim.time = time.share(auto_two_step_time_share);
         stage_report r;
         r.name = "twostep";
         r.time_limit_s = o.lim.time.remaining_s();
         opt.log(log_level::info, "auto: stage twostep started (time limit " + detail::seconds_text(r.time_limit_s) + ")");
         plan two = solve_two_step(g, o);
-        r.ran = true;
-        r.seconds = clock.elapsed_s();
-        r.status = two.status;
-        r.standpoints = two.status == termination::infeasible ? 0 : static_cast<int>(two.standpoints.size());
-        r.tour_length = r.standpoints ? two.tour_length : 0.0;
-        nodes += two.nodes;
-        count_bound = two.bound_standpoints;
+        record(std::move(r), two, 0.0);
         if (is_limit(two.status) && two.status != termination::interrupted) limited = true;
-        stages.push_back(std::move(r));
         if (two.status == termination::infeasible || two.standpoints.empty()) {
             two.method = plan_method::automatic;
             two.stage = "twostep";
@@ -191,11 +182,7 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
         best_stage = 0;
     }
 
-    const auto local_search = [&](const plan_options& o) {
-        plan_options l = o;
-        l.method = plan_method::localsearch;
-        return solve_local_search(g, l, &best);
-    };
+    const auto local_search = [&](const plan_options& o) { return solve_local_search(g, o, &best); };
     // Stage 2: LocalSearch from TwoStep's plan.
     if (std::string why = cannot_run(); !why.empty()) skip("localsearch", why);
     else run_stage("localsearch", time, local_search);
@@ -206,11 +193,8 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
             skip("twostep", why);
         } else {
             const std::size_t before = best.standpoints.size();
-            const bool improved = run_stage("twostep", time.share(auto_count_time_share), [&](const plan_options& o) {
-                plan_options t = o;
-                t.method = plan_method::twostep;
-                return solve_two_step(g, t, &best);
-            });
+            const bool improved = run_stage("twostep", time.share(auto_count_time_share),
+                                            [&](const plan_options& o) { return solve_two_step(g, o, &best); });
             if (improved && best.standpoints.size() < before) {
                 if (std::string why2 = cannot_run(); !why2.empty()) skip("localsearch", why2);
                 else run_stage("localsearch", time, local_search);
@@ -226,16 +210,18 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
         skip("onestep", why);
     } else {
         run_stage("onestep", time, [&](const plan_options& o) {
-            plan_options t = o;
-            t.method = plan_method::onestep;
-            return solve_one_step(g, t, &best);
+            plan one = solve_one_step(g, o, &best);
+            // Valid for every plan with at most best's standpoints (the start's), so for the plan returned.
+            tour_bound = one.bound_tour_length;
+            tour_proven = one.optimal;
+            return one;
         });
     }
 
+    const bool count_done = count_proven();
     plan out = std::move(best);
     stages[static_cast<std::size_t>(best_stage)].produced = true;
     const int count = static_cast<int>(out.standpoints.size());
-    const bool count_done = count_bound >= count - 0.5;
     tour_proven = tour_proven || out.tour_length <= tour_bound * (1.0 + 1e-9) || out.tour_length == 0.0;
     out.method = plan_method::automatic;
     out.stage = stages[static_cast<std::size_t>(best_stage)].name;
