@@ -73,10 +73,12 @@ scanplan_add_layer(graph DEPENDS scanplan_model Boost::headers)
 include(cmake/scanplan_geometry.cmake) # scanplan::geometry: CGAL, the scene reader
 # scan/ plans over geometry::scene_geometry, which is plain data (no CGAL needed).
 scanplan_add_layer(scan DEPENDS scanplan_graph)
+# survey_io/: the survey's files (scenes, footprints, plans), read and written over geometry and scan.
+scanplan_add_layer(survey_io DEPENDS scanplan_io scanplan_scan scanplan_geometry nlohmann_json::nlohmann_json)
 # gallery/: the art-gallery model (exact visibility from geometry; a model/ instantiation).
 scanplan_add_layer(gallery DEPENDS scanplan_geometry scanplan_model)
 include(cmake/scanplan_refine.cmake) # scanplan::refine: off-grid refinement (NLopt)
-scanplan_add_layer(scanplan DEPENDS scanplan_io scanplan_graph scanplan_geometry scanplan_scan scanplan_gallery scanplan_refine)
+scanplan_add_layer(scanplan DEPENDS scanplan_io scanplan_survey_io scanplan_graph scanplan_geometry scanplan_scan scanplan_gallery scanplan_refine)
 
 get_property(_rules GLOBAL PROPERTY SCANPLAN_LAYER_RULES)
 file(WRITE ${PROJECT_BINARY_DIR}/scanplan_layers.txt "${_rules}")

@@ -6,7 +6,7 @@
 #include "crs.hpp"
 #include "exit_codes.hpp"
 
-#include <scanplan/io/footprints.hpp>
+#include <scanplan/survey_io/footprints.hpp>
 
 #include <chrono>
 #include <cstdio>

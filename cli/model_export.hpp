@@ -6,6 +6,7 @@
 #include "exit_codes.hpp"
 #include "scene_flags.hpp"
 
+#include <scanplan/io/detail/atomic_file.hpp>
 #include <scanplan/io/lp_format.hpp>
 #include <scanplan/io/mps.hpp>
 #include <scanplan/io/solution_file.hpp>
@@ -30,7 +31,7 @@ inline std::set<std::string> model_export_flags() { return {"--export-mps", "--e
 
 /// The header comment of an exported file, one line per entry (no comment marker).
 inline std::vector<std::string> export_header(const std::string& scene_file, const geometry::scene_geometry& g,
-                                              const scan::exported_model& em) {
+                                              const scan::plan_options& opt, const scan::exported_model& em) {
     const auto& p = em.problem;
     std::ostringstream w;
     w.precision(17);
@@ -38,7 +39,7 @@ inline std::vector<std::string> export_header(const std::string& scene_file, con
     return {
         "scanplan OneStep model (scanplan plan --export-mps/--export-lp); docs/exporting-models.md",
         "scene: " + scene_file,
-        "parameters: " + parameters_json(g.parameters).dump(),
+        "parameters: " + io::parameters_json(g.parameters, opt).dump(),
         "candidates: " + std::to_string(em.candidates) + ", fixed: " + std::to_string(em.fixed) + ", tour: " +
             (em.closed_tour ? "closed" : "open") + ", rows: " + std::to_string(p.num_rows()) + ", columns: " +
             std::to_string(p.num_cols()),
@@ -58,14 +59,12 @@ inline bool export_models(const args& a, const std::string& scene_file, const ge
     if (!mps && !lpf) return false;
     if (a.has("--import-solution")) throw args::usage("--import-solution cannot be combined with --export-mps/--export-lp");
     const scan::exported_model em = scan::export_one_step_model(g, opt);
-    const auto header = export_header(scene_file, g, em);
+    const auto header = export_header(scene_file, g, opt, em);
     auto write = [&](const std::string& path, const char* marker, auto writer) {
-        std::ofstream out(path, std::ios::binary | std::ios::trunc);
-        if (!out) throw io_error("file.open_failed", path, std::string("cannot open for writing: ") + std::strerror(errno));
-        for (const auto& line : header) out << marker << ' ' << line << '\n';
-        writer(em.problem, out);
-        out.flush();
-        if (!out) throw io_error("file.write_failed", path, "writing failed");
+        io::detail::write_file_atomically(path, "file.open_failed", "file.write_failed", [&](std::ostream& out) {
+            for (const auto& line : header) out << marker << ' ' << line << '\n';
+            writer(em.problem, out);
+        });
         if (!quiet) std::fprintf(stderr, "scanplan: wrote %s (%d rows, %d columns, W = %g)\n", path.c_str(),
                                  em.problem.num_rows(), em.problem.num_cols(), em.weight);
     };

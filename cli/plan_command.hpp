@@ -9,13 +9,13 @@
 #include "model_export.hpp"
 #include "plan_outputs.hpp"
 #include "scene_flags.hpp"
-#include "strict_coverage.hpp"
 
 #include <scanplan/core/status.hpp>
 #include <scanplan/geometry.hpp>
-#include <scanplan/io/plan_svg.hpp>
-#include <scanplan/io/plan_writer.hpp>
-#include <scanplan/io/scene.hpp>
+#include <scanplan/survey_io/plan_svg.hpp>
+#include <scanplan/survey_io/plan_writer.hpp>
+#include <scanplan/survey_io/scene.hpp>
+#include <scanplan/survey_io/uncoverable.hpp>
 #include <scanplan/refine/refine_plan.hpp>
 #include <scanplan/scan/planner.hpp>
 
@@ -150,7 +150,7 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
     const bool quiet = a.has("--quiet"), json = a.has("--json");
 
     io::scene scene = io::read_scene(file);
-    detail::apply_parameter_flags(a, scene.description.parameters);
+    detail::apply_parameter_flags(a, scene.description.parameters, scene.planning);
     if (auto crs = a.get("--crs")) {
         if (scene.frame.geographic)
             throw args::usage("flag --crs names a projected CRS, but " + file + " is in longitude/latitude (it has no CRS to set)");
@@ -179,7 +179,7 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
         std::cerr << "scanplan: plan interrupted while computing the geometry; nothing written\n";
         return exit_stopped;
     }
-    if (a.has("--strict")) detail::require_coverable(scene, g);
+    if (a.has("--strict")) io::require_coverable(scene, g);
     if (!quiet) {
         for (const auto& w : g.warnings) std::fprintf(stderr, "scanplan: warning: %s\n", w.c_str());
         std::fprintf(stderr, "scanplan: geometry: %zu candidates, %zu coverage segments, %zu registrability edges, %.2f m uncoverable (%.2f s)\n",
@@ -189,8 +189,8 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
 
     scan::plan_options opt;
     opt.method = method;
-    opt.redundancy = g.parameters.redundancy;
-    opt.closed_tour = g.parameters.tour != "open";
+    opt.redundancy = scene.planning.redundancy;
+    opt.closed_tour = scene.planning.closed_tour;
     opt.lim.time = budget::after_seconds(time_limit, &stop); // from here: the geometry is not counted
     // The solver's log: printed (unless --quiet) and, for --report, its progress lines kept.
     progress_recorder progress;
@@ -219,7 +219,6 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
     if (!(refine_radius >= 0) || !std::isfinite(refine_radius)) throw args::usage("flag --refine-radius expects a length >= 0");
     if (detail::export_models(a, file, g, opt, quiet)) return exit_ok;
     scan::plan p = a.has("--import-solution") ? detail::imported_plan(a, g, opt) : scan::solve_plan(g, opt);
-    if (is_limit(p.status)) p.optimal = false;
 
     const bool infeasible = p.status == termination::infeasible;
     const bool has_plan = !infeasible && !p.standpoints.empty();
@@ -232,7 +231,7 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
             std::fprintf(stderr, "scanplan: refine: tour %.2f m on the grid -> %.2f m, %d of %zu standpoints moved (%d evaluations, %.2f s)\n",
                          r.tour_before, r.tour_after, r.moved, p.standpoints.size(), r.evaluations, r.seconds);
     }
-    const nlohmann::json parameters = detail::parameters_json(g.parameters);
+    const nlohmann::json parameters = io::parameters_json(g.parameters, opt);
     // Why no plan exists, judged with the registrability rule in force (and its own thresholds).
     std::optional<io::infeasibility_diagnosis> diagnosis;
     if (infeasible) diagnosis = io::diagnose_infeasible(g, detail::registrability_flags(a, g.parameters));

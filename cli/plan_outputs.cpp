@@ -1,12 +1,12 @@
 // The GPX and HTML report writers of cli/plan_outputs.hpp, in a translation unit of their
-// own (no CGAL): coordinates through PROJ (cli/crs.hpp), the map from io/plan_svg.hpp.
+// own (no CGAL): coordinates through PROJ (cli/crs.hpp), the map from survey_io/plan_svg.hpp.
 #include "plan_outputs.hpp"
 
 #include "crs.hpp"
 
 #include <scanplan/core/error.hpp>
 #include <scanplan/io/detail/atomic_file.hpp>
-#include <scanplan/io/plan_svg.hpp>
+#include <scanplan/survey_io/plan_svg.hpp>
 
 #include <algorithm>
 #include <cmath>

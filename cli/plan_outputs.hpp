@@ -3,7 +3,7 @@
 #pragma once
 
 #include <scanplan/geometry/scene_geometry.hpp>
-#include <scanplan/io/plan_writer.hpp>
+#include <scanplan/survey_io/plan_writer.hpp>
 #include <scanplan/scan/plan.hpp>
 
 #include <nlohmann/json.hpp>

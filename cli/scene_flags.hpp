@@ -6,6 +6,7 @@
 
 #include <scanplan/geometry/registrability.hpp>
 #include <scanplan/geometry/scene_parameters.hpp>
+#include <scanplan/scan/plan_options.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -26,7 +27,7 @@ inline std::set<std::string> parameter_flags() {
 }
 
 /// The parameter flags without a value (--strict: uncoverable walls are an
-/// error, see strict_coverage.hpp).
+/// error, see survey_io/uncoverable.hpp).
 inline std::set<std::string> parameter_switches() { return {"--observe-floor", "--strict"}; }
 
 /// `base` plus `more` (to build the flag sets of a command).
@@ -83,8 +84,9 @@ inline flag_registrability registrability_flags(const args& a, const geometry::s
     return {m};
 }
 
-/// Applies the parameter flags over the scene's parameters.
-inline void apply_parameter_flags(const args& a, geometry::scene_parameters& p) {
+/// Applies the parameter flags over the scene's parameters: the geometry's
+/// and the planning ones (--redundancy, --tour).
+inline void apply_parameter_flags(const args& a, geometry::scene_parameters& p, scan::plan_options& planning) {
     p.grid_size = a.number("--grid-size", p.grid_size);
     p.min_range = a.number("--min-range", p.min_range);
     p.max_range = a.number("--max-range", p.max_range);
@@ -96,20 +98,18 @@ inline void apply_parameter_flags(const args& a, geometry::scene_parameters& p) 
     if (a.has("--redundancy")) {
         const double k = a.number("--redundancy", 1);
         if (k != std::floor(k)) throw args::usage("flag --redundancy expects an integer");
-        p.redundancy = static_cast<int>(k);
+        if (k < 1) throw args::usage("bad parameter: redundancy must be at least 1");
+        if (k > 1e6) throw args::usage("bad parameter: redundancy must be at most 1000000");
+        planning.redundancy = static_cast<int>(k);
     }
-    if (auto t = a.get("--tour")) p.tour = *t;
+    if (auto t = a.get("--tour")) {
+        if (*t != "closed" && *t != "open")
+            throw args::usage("bad parameter: tour must be \"closed\" or \"open\", got \"" + *t + "\"");
+        planning.closed_tour = *t == "closed";
+    }
     if (a.has("--observe-floor")) p.observe_floor = true;
     if (auto why = geometry::check(p); !why.empty()) throw args::usage("bad parameter: " + why);
     (void)registrability_flags(a, p); // usage errors of the rule flags now, before any work
-}
-
-/// Every parameter in force, under the spec's JSON names.
-inline nlohmann::json parameters_json(const geometry::scene_parameters& p) {
-    return {{"grid_size", p.grid_size}, {"min_range", p.min_range}, {"max_range", p.max_range},
-            {"max_incidence_deg", p.max_incidence_deg}, {"min_wall_overlap", p.min_wall_overlap},
-            {"min_floor_overlap", p.min_floor_overlap}, {"clearance", p.clearance}, {"redundancy", p.redundancy},
-            {"tour", p.tour}, {"observe_floor", p.observe_floor}, {"coverage_tolerance", p.coverage_tolerance}};
 }
 
 } // namespace scanplan::cli::detail

@@ -35,6 +35,19 @@ inline void print_header(const std::string& path, const lp::lp_problem& problem,
     std::printf("status      %s\n", std::string(to_string(t)).c_str());
 }
 
+/// The members every `solve --json` object has: status, objective (null
+/// without a solution), time, rows and columns; the caller adds the rest.
+inline nlohmann::json summary_json(const lp::lp_problem& problem, termination t, bool has_solution, double objective,
+                                   double seconds) {
+    nlohmann::json j;
+    j["status"] = std::string(to_string(t));
+    j["objective"] = has_solution ? nlohmann::json(objective) : nlohmann::json(nullptr);
+    j["time_s"] = seconds;
+    j["rows"] = problem.num_rows();
+    j["columns"] = problem.num_cols();
+    return j;
+}
+
 /// Branch-and-cut on a MIP read from MPS; prints the summary or JSON.
 inline int solve_mip(const lp::lp_problem& problem, const std::string& path, const args& a,
                      const std::atomic<bool>& stop) {
@@ -48,17 +61,12 @@ inline int solve_mip(const lp::lp_problem& problem, const std::string& path, con
     const auto& st = solver.statistics();
     const bool has = solver.has_solution();
     if (json) {
-        nlohmann::json j;
-        j["status"] = std::string(to_string(t));
-        j["objective"] = has ? nlohmann::json(solver.objective()) : nlohmann::json(nullptr);
+        nlohmann::json j = summary_json(problem, t, has, solver.objective(), st.seconds);
         j["bound"] = std::isfinite(solver.bound()) ? nlohmann::json(solver.bound()) : nlohmann::json(nullptr);
         j["gap"] = std::isfinite(solver.gap()) ? nlohmann::json(solver.gap()) : nlohmann::json(nullptr);
         j["nodes"] = st.nodes;
         j["iterations"] = st.lp_iterations;
         j["cuts"] = st.cuts;
-        j["time_s"] = st.seconds;
-        j["rows"] = problem.num_rows();
-        j["columns"] = problem.num_cols();
         std::cout << j.dump() << "\n";
     } else {
         print_header(path, problem, t);
@@ -92,13 +100,8 @@ inline int solve_command(int argc, char** argv, const std::atomic<bool>& stop) {
     // A stopped simplex iterate is not a solution: no objective unless optimal.
     const bool has_point = t == termination::optimal;
     if (a.has("--json")) {
-        nlohmann::json j;
-        j["status"] = std::string(to_string(t));
-        j["objective"] = has_point ? nlohmann::json(solver.objective()) : nlohmann::json(nullptr);
+        nlohmann::json j = summary_json(problem, t, has_point, solver.objective(), st.seconds);
         j["iterations"] = st.iterations;
-        j["time_s"] = st.seconds;
-        j["rows"] = problem.num_rows();
-        j["columns"] = problem.num_cols();
         std::cout << j.dump() << "\n";
     } else {
         print_header(path, problem, t);

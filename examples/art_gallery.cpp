@@ -4,7 +4,7 @@
 // (3: brute force over all vertex subsets in tests/geometry/art_gallery.geo.cpp)
 // and the guards' visibility regions cover the polygon exactly.
 #include <scanplan/gallery.hpp>
-#include <scanplan/io/agplib.hpp>
+#include <scanplan/survey_io/agplib.hpp>
 
 #include <cstdio>
 #include <iterator>

@@ -6,8 +6,8 @@
 // Run as a test: exits non-zero unless the custom edges are a subset of the default ones,
 // and unless the diagnosis of a reach too short to plan with says it cannot suggest a value.
 #include <scanplan/geometry.hpp>
-#include <scanplan/io/plan_writer.hpp>
-#include <scanplan/io/scene.hpp>
+#include <scanplan/survey_io/plan_writer.hpp>
+#include <scanplan/survey_io/scene.hpp>
 
 #include <algorithm>
 #include <cstdio>

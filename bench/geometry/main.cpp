@@ -3,7 +3,7 @@
 // --normals: the wall-normal registrability rule instead of the spec's overlap rule.
 // --observe-floor: also the exact floor faces (seconds, faces, rows, strips, peak RSS so far).
 #include <scanplan/geometry.hpp>
-#include <scanplan/io/scene.hpp>
+#include <scanplan/survey_io/scene.hpp>
 
 #include <sys/resource.h>
 

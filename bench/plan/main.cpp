@@ -4,10 +4,13 @@
 //   methods: twostep, onestep, localsearch, ls+onestep (the default four) and auto; --max-redundancy 0 skips the second table
 //        scanplan_bench_plan --tolerances 0,0.02,0.05 [--time-limit S] [--max-candidates N] [SCENE.geojson ...]
 //   only the coverage-tolerance table: TwoStep per scene and tolerance (standpoints, tour, proven, time, rows)
+//        scanplan_bench_plan --proof [--time-limit S] [--methods a,b] [SCENE.geojson ...]
+//   only the proof table: per scene and method, each run in a child process (its peak memory):
+//   standpoints and bound, tour and bound, proven gap, OneStep's root gap, live candidates and pairs, nodes, seconds
 #include <scanplan/geometry/compute_scene_geometry.hpp>
 #include <scanplan/geometry/coverage_tolerance.hpp>
 #include <scanplan/graph/algorithms.hpp>
-#include <scanplan/io/scene.hpp>
+#include <scanplan/survey_io/scene.hpp>
 #include <scanplan/scan/detail/coverage_rows.hpp>
 #include <scanplan/scan/planner.hpp>
 
@@ -17,6 +20,9 @@
 #include <cstring>
 #include <filesystem>
 #include <sstream>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <string>
 #include <vector>
 
@@ -57,7 +63,7 @@ void tolerance_table(const std::vector<std::string>& files, const std::vector<do
             const std::size_t reduced = scanplan::scan::detail::reduced_rows(scanplan::geometry::tolerance_rows(g.segments, t)).size();
             scanplan::scan::plan_options opt;
             opt.method = scanplan::scan::plan_method::twostep;
-            opt.closed_tour = g.parameters.tour != "open";
+            opt.closed_tour = s.planning.closed_tour; // the scene file's tour
             opt.lim.time = scanplan::budget::after_seconds(time_limit);
             const auto p = scanplan::scan::solve_plan(g, opt);
             const auto u = scanplan::geometry::unobserved(g.segments, g.candidates.size(), p.standpoints);
@@ -71,12 +77,112 @@ void tolerance_table(const std::vector<std::string>& files, const std::vector<do
 
 } // namespace
 
+/// What one run of the proof table reports (plain data: it crosses a pipe from the child).
+struct proof_figures {
+    int standpoints = 0;
+    double bound_standpoints = 0, tour = 0, bound_tour = 0, gap = 0, seconds = 0;
+    long long nodes = 0;
+    bool optimal = false, tour_search = false;
+    double root_bound = 0, route_bound = 0;
+    int candidates = 0, live_candidates = 0;
+    long pairs = 0, live_pairs = 0;
+    char status[24] = {};
+};
+
+/// Runs one method in a child process and returns its figures and its peak resident memory [MiB].
+std::pair<proof_figures, double> run_in_child(const scanplan::geometry::scene_geometry& g, const scanplan::scan::plan_options& opt) {
+    int fd[2];
+    if (pipe(fd) != 0) return {};
+    const pid_t pid = fork();
+    if (pid == 0) {
+        close(fd[0]);
+        const auto p = scanplan::scan::solve_plan(g, opt);
+        proof_figures f;
+        f.standpoints = static_cast<int>(p.standpoints.size());
+        f.bound_standpoints = p.bound_standpoints;
+        f.tour = p.tour_length;
+        f.bound_tour = p.bound_tour_length;
+        f.gap = p.gap;
+        f.seconds = p.time_s;
+        f.nodes = p.nodes;
+        f.optimal = p.optimal;
+        f.tour_search = p.tour_search.ran;
+        f.root_bound = p.tour_search.root_bound;
+        f.route_bound = p.tour_search.route_bound;
+        f.candidates = p.tour_search.candidates;
+        f.live_candidates = p.tour_search.live_candidates;
+        f.pairs = p.tour_search.pairs;
+        f.live_pairs = p.tour_search.live_pairs;
+        std::snprintf(f.status, sizeof f.status, "%s", std::string(scanplan::to_string(p.status)).c_str());
+        const ssize_t w = write(fd[1], &f, sizeof f);
+        _exit(w == static_cast<ssize_t>(sizeof f) ? 0 : 1);
+    }
+    close(fd[1]);
+    proof_figures f;
+    const ssize_t got = read(fd[0], &f, sizeof f);
+    close(fd[0]);
+    int status = 0;
+    rusage use{};
+    wait4(pid, &status, 0, &use);
+    if (got != static_cast<ssize_t>(sizeof f)) std::snprintf(f.status, sizeof f.status, "%s", "child failed");
+    return {f, static_cast<double>(use.ru_maxrss) / 1024.0}; // ru_maxrss: KiB on Linux
+}
+
+/// The proof table (issue: OneStep proven on real scenes): per scene and method.
+void proof_table(const std::vector<std::string>& files, const std::vector<std::string>& methods, double time_limit,
+                 int max_candidates) {
+    std::printf("Proofs (time limit %.0f s per run, each run in its own process): sp (bound), tour (bound), proven gap,\n"
+                "root gap = (tour - root LP bound) / tour of OneStep's tour level, live = candidates / pairs the bounds left,\n"
+                "peak = the run's resident memory, geometry included; proof = seconds to the proof ('-': not proven)\n",
+                time_limit);
+    std::printf("%-14s %-11s %4s %7s %9s %9s %7s %7s %11s %15s %8s %8s %7s %6s %s\n", "scene", "method", "sp", "(bound)", "tour",
+                "(bound)", "gap", "root", "live cands", "live pairs", "nodes", "peak MiB", "s", "proof", "status");
+    for (const auto& file : files) {
+        const auto s = scanplan::io::read_scene(file);
+        const auto g = scanplan::geometry::compute_scene_geometry(s.description);
+        if (static_cast<int>(g.candidates.size()) > max_candidates) continue;
+        const std::string name = std::filesystem::path(file).stem().string();
+        std::vector<proof_figures> runs;
+        for (const auto& m : methods) {
+            scanplan::scan::plan_options opt;
+            opt.method = scanplan::scan::parse_method(m);
+            opt.closed_tour = s.planning.closed_tour;
+            opt.lim.time = scanplan::budget::after_seconds(time_limit);
+            const auto [f, peak] = run_in_child(g, opt);
+            runs.push_back(f);
+            char root[16] = "-", cands[24] = "-", pairs[32] = "-", proof[16] = "-";
+            if (f.tour_search && f.tour > 0) {
+                std::snprintf(root, sizeof root, "%.1f%%", 100.0 * std::max(0.0, f.tour - f.root_bound) / f.tour);
+                std::snprintf(cands, sizeof cands, "%d/%d", f.live_candidates, f.candidates);
+                std::snprintf(pairs, sizeof pairs, "%ld/%ld", f.live_pairs, f.pairs);
+            }
+            if (f.optimal) std::snprintf(proof, sizeof proof, "%.1f", f.seconds);
+            std::printf("%-14s %-11s %4d %7.1f %9.2f %9.2f %6.1f%% %7s %11s %15s %8lld %8.0f %7.1f %6s %s\n", name.c_str(), m.c_str(),
+                        f.standpoints, f.bound_standpoints, f.tour, f.bound_tour, 100.0 * f.gap, root, cands, pairs, f.nodes, peak,
+                        f.seconds, proof, f.status);
+            std::fflush(stdout);
+        }
+        // Where OneStep is proven: the other methods' tour gaps to its optimum (the paper: LocalSearch 0.7 %, TwoStep 17 %).
+        for (std::size_t k = 0; k < methods.size(); ++k)
+            if (methods[k] == "onestep" && runs[k].optimal && runs[k].tour > 0)
+                for (std::size_t j = 0; j < methods.size(); ++j)
+                    if (j != k && runs[j].standpoints == runs[k].standpoints)
+                        std::printf("%-14s %-11s tour gap to OneStep's proven optimum: %.2f%%\n", "", methods[j].c_str(),
+                                    100.0 * (runs[j].tour - runs[k].tour) / runs[k].tour);
+    }
+}
+
 int main(int argc, char** argv) {
     double time_limit = 600.0;
     int max_candidates = 660, max_redundancy = 2;
     std::vector<std::string> methods = {"twostep", "onestep", "localsearch", "ls+onestep"}, files;
     std::vector<double> tolerances;
+    bool proof = false;
     for (int k = 1; k < argc; ++k) {
+        if (std::strcmp(argv[k], "--proof") == 0) {
+            proof = true;
+            continue;
+        }
         if (std::strcmp(argv[k], "--time-limit") == 0 && k + 1 < argc) time_limit = std::stod(argv[++k]);
         else if (std::strcmp(argv[k], "--max-candidates") == 0 && k + 1 < argc) max_candidates = std::stoi(argv[++k]);
         else if (std::strcmp(argv[k], "--max-redundancy") == 0 && k + 1 < argc) max_redundancy = std::stoi(argv[++k]);
@@ -96,6 +202,10 @@ int main(int argc, char** argv) {
     }
     if (!tolerances.empty()) {
         tolerance_table(files, tolerances, time_limit, max_candidates);
+        return 0;
+    }
+    if (proof) {
+        proof_table(files, methods, time_limit, max_candidates);
         return 0;
     }
     std::printf("Table 2 (time limit %.0f s per method; LocalSearch np=2, i=2)\n", time_limit);
@@ -118,7 +228,7 @@ int main(int argc, char** argv) {
         for (const auto& m : methods) {
             scanplan::scan::plan_options opt;
             opt.method = scanplan::scan::parse_method(m);
-            opt.closed_tour = g.parameters.tour != "open";
+            opt.closed_tour = s.planning.closed_tour; // the scene file's tour
             opt.lim.time = scanplan::budget::after_seconds(time_limit);
             plans.push_back(scanplan::scan::solve_plan(g, opt));
         }

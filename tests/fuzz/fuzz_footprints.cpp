@@ -2,7 +2,7 @@
 // else GeoJSON) and the scene built from what they accept; only scanplan::error may come out.
 #include "fuzz_harness.hpp"
 
-#include <scanplan/io/footprints.hpp>
+#include <scanplan/survey_io/footprints.hpp>
 
 #include <string>
 

@@ -2,7 +2,7 @@
 // scanplan::error may come out; any other exception, a crash or a sanitizer report is a finding.
 #include "fuzz_harness.hpp"
 
-#include <scanplan/io/scene.hpp>
+#include <scanplan/survey_io/scene.hpp>
 
 #include <string>
 

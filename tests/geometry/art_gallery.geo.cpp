@@ -1,7 +1,7 @@
 // Tests of gallery/art_gallery.hpp: hand-proved guard numbers, range limits,
 // the AGPLIB polygons checked by exact union, ray sampling and brute force.
 #include <scanplan/gallery.hpp>
-#include <scanplan/io/agplib.hpp>
+#include <scanplan/survey_io/agplib.hpp>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 

@@ -4,7 +4,7 @@
 
 #include <scanplan/geometry/compute_scene_geometry.hpp>
 #include <scanplan/geometry/coverage_tolerance.hpp>
-#include <scanplan/io/scene.hpp>
+#include <scanplan/survey_io/scene.hpp>
 #include <scanplan/scan/planner.hpp>
 
 #include <algorithm>

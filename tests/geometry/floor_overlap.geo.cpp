@@ -1,7 +1,7 @@
 // Tests of the exact floor overlap A_pq = area(V(p) ∩ V(q)) against known
 // answers: lens formulas, hand-computed rooms, CGAL exact Boolean intersection, fine band integration.
 #include <scanplan/geometry.hpp>
-#include <scanplan/io/scene.hpp>
+#include <scanplan/survey_io/scene.hpp>
 
 #include <doctest/doctest.h>
 

@@ -1,8 +1,8 @@
-// Tests of the footprint importer (io/footprints.hpp, geometry/footprints.hpp):
+// Tests of the footprint importer (survey_io/footprints.hpp, geometry/footprints.hpp):
 // hand-computed merges, repairs and rejections, and the bundled scenes as known answers.
 #include <scanplan/geometry/footprints.hpp>
-#include <scanplan/io/footprints.hpp>
-#include <scanplan/io/scene.hpp>
+#include <scanplan/survey_io/footprints.hpp>
+#include <scanplan/survey_io/scene.hpp>
 
 #include <doctest/doctest.h>
 

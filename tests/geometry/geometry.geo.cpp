@@ -1,7 +1,7 @@
 // Tests of the geometry layer and the scene reader: hand-computed scenes,
 // the shipped scenes, and an independent ray-sampling check of the coverage.
 #include <scanplan/geometry.hpp>
-#include <scanplan/io/scene.hpp>
+#include <scanplan/survey_io/scene.hpp>
 
 #include <doctest/doctest.h>
 
@@ -394,7 +394,7 @@ TEST_CASE("scene reader: roles and observe flags and parameters") {
     CHECK(s.description.fixed.size() == 1);
     CHECK(s.description.parameters.grid_size == 4);
     CHECK(s.description.parameters.max_range == 30);
-    CHECK(s.description.parameters.tour == "open");
+    CHECK_FALSE(s.planning.closed_tour); // the planning parameters go to scan's options
     CHECK(!s.frame.geographic);
 }
 

@@ -7,7 +7,7 @@
 
 #include <scanplan/geometry/compute_scene_geometry.hpp>
 #include <scanplan/graph/algorithms.hpp>
-#include <scanplan/io/scene.hpp>
+#include <scanplan/survey_io/scene.hpp>
 #include <scanplan/scan/detail/coverage_rows.hpp>
 #include <scanplan/scan/planner.hpp>
 

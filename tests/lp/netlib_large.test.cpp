@@ -59,14 +59,14 @@ TEST_CASE("Netlib large perold") { check_netlib_large("perold"); }
 TEST_CASE("Netlib large sctap3") { check_netlib_large("sctap3"); }
 TEST_CASE("Netlib large ship12l") { check_netlib_large("ship12l"); }
 TEST_CASE("Netlib large woodw") { check_netlib_large("woodw"); }
+// pilot (about 8 s): the scaled optimum was 2.3e-6 (relative) above the known -557.48973
+// (Netlib's CPLEX value) while its KKT report passed at 1e-6; the unscaled check of the
+// simplex (docs/lp-engine.md, "Scaling") now re-solves with tighter tolerances and
+// reaches it. In the default suite so that this stays fixed.
+TEST_CASE("Netlib large pilot") { check_netlib_large("pilot"); }
 
 // 5 to 110 s each on the same machine. dfl001, fit2p and maros-r7 have no test:
 // the simplex stops at bench/lp's 120 s limit on them (bench/README.md).
-// pilot fails: the simplex reports optimal at -557.48846, 2.3e-6 (relative)
-// above the known -557.48973 (Netlib's CPLEX value; CLP finds -557.48971 on the
-// same file). Its KKT report passes at 1e-6, only the objective checks fail: the
-// point is optimal to the tolerances but not to the published value. Reported
-// as an accuracy defect of the engine, not hidden.
 TEST_SUITE("long") {
     TEST_CASE("Netlib large 25fv47") { check_netlib_large("25fv47"); }
     TEST_CASE("Netlib large 80bau3b") { check_netlib_large("80bau3b"); }
@@ -75,6 +75,5 @@ TEST_SUITE("long") {
     TEST_CASE("Netlib large d2q06c") { check_netlib_large("d2q06c"); }
     TEST_CASE("Netlib large degen3") { check_netlib_large("degen3"); }
     TEST_CASE("Netlib large greenbea") { check_netlib_large("greenbea"); }
-    TEST_CASE("Netlib large pilot") { check_netlib_large("pilot"); }
     TEST_CASE("Netlib large pilot87") { check_netlib_large("pilot87"); }
 }

@@ -122,3 +122,60 @@ TEST_CASE("solve: a lazy family written against handles is enforced; the optimum
     CHECK(on == 1);
     CHECK(s.objective_value() == doctest::Approx(5.0)); // the best single item of weight <= 5: a (5)
 }
+
+TEST_CASE("solve_options: separators added at run time and heuristics; the same optimum as the variadic call") {
+    knapsack k;
+    at_most_one pick{k.x};
+    solve_options so;
+    so.add_separator(pick);
+    const solution s = solve(k.m, so);
+    REQUIRE(s.status() == termination::optimal);
+    CHECK(s.objective_value() == doctest::Approx(5.0)); // as solve(k.m, {}, pick) above
+    CHECK(s.gap() == doctest::Approx(0.0));
+
+    // The options' heuristics reach the search (the root LP is fractional: c = a = 1, b = 2/3);
+    // an infeasible proposal (b + d weighs 7 > 5) does not disturb the optimum.
+    solve_options plain;
+    plain.mip.gomory_cuts = false;
+    int calls = 0;
+    plain.add_heuristic([&](const mip::heuristic_context&, std::vector<std::vector<double>>& out) {
+        ++calls;
+        out.push_back({0.0, 1.0, 0.0, 1.0});
+        out.push_back({0.0, 0.0, 1.0, 0.0});
+    });
+    const solution h = solve(k.m, plain);
+    CHECK(calls >= 1);
+    REQUIRE(h.status() == termination::optimal);
+    CHECK(h.objective_value() == doctest::Approx(brute_force_knapsack()));
+
+    solve_options stopped;
+    stopped.mip.lim.node_limit = 0; // no node: no point, so no gap
+    const solution none = solve(k.m, stopped);
+    CHECK_FALSE(none.has_values());
+    CHECK(std::isinf(none.gap()));
+}
+
+TEST_CASE("set_start by column: the whole point at once, checked for size and finiteness") {
+    knapsack k;
+    const std::vector<double> start{1.0, 0.0, 1.0, 0.0};
+    k.m.set_start(start);
+    CHECK(k.m.start_values() == start);
+    CHECK_THROWS_AS(k.m.set_start(std::vector<double>{1.0, 0.0}), invalid_argument);
+    CHECK_THROWS_AS(k.m.set_start(std::vector<double>{1.0, 0.0, std::nan(""), 0.0}), invalid_argument);
+    CHECK(columns_of(k.x) == std::vector<int>{0, 1, 2, 3});
+}
+
+TEST_CASE("linear_expr_builder: terms in any order and repeated make the normal form") {
+    model m;
+    const std::vector<var> x = m.add_vars(3, 0.0, 1.0);
+    linear_expr_builder b;
+    b.add(x[2], 2.0);
+    b.add(x[0]);
+    b.add(x[2], -0.5);
+    b.add(4.0);
+    const linear_expr e = std::move(b).finish();
+    CHECK(e.terms().size() == 2);
+    CHECK(e.coefficient(x[0]) == 1.0);
+    CHECK(e.coefficient(x[2]) == 1.5);
+    CHECK(e.constant() == 4.0);
+}

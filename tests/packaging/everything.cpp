@@ -1,7 +1,7 @@
 // Packaging test, scanplan::scanplan: the modelling DSL, the TSPLIB and
 // AGPLIB readers and the art-gallery model (CGAL), with hand-checked answers.
 #include <scanplan/gallery.hpp>
-#include <scanplan/io.hpp>
+#include <scanplan/survey_io.hpp>
 #include <scanplan/model.hpp>
 
 #include <cmath>

@@ -142,6 +142,49 @@ std::pair<int, double> brute_force(const geometry::scene_geometry& g, int k = 1)
     return {0, 0.0};
 }
 
+/// The optimum of the plan hierarchy by enumeration, for any route and fixed
+/// standpoints: the fewest standpoints (every fixed one among them) that
+/// cover, are connected and (k >= 2) after-pruning-k-edge-connected, then
+/// the shortest closed tour or open path through them (Held-Karp from every
+/// start for a path); {0, 0} when there is none.
+std::pair<int, double> brute_force_plan(const geometry::scene_geometry& g, int k, bool closed) {
+    const int n = static_cast<int>(g.candidates.size());
+    unsigned fixed_mask = 0;
+    for (int f : g.fixed) fixed_mask |= 1u << f;
+    for (int count = 1; count <= n; ++count) {
+        double best = 1e18;
+        for (unsigned mask = 1; mask < (1u << n); ++mask) {
+            if (std::popcount(mask) != count || (mask & fixed_mask) != fixed_mask) continue;
+            std::vector<int> chosen;
+            for (int v = 0; v < n; ++v)
+                if (mask >> v & 1) chosen.push_back(v);
+            if (!covers(g, chosen) || !connected(g, chosen) || !after_pruning_k_edge_connected(g, chosen, k)) continue;
+            if (count == 1) {
+                best = 0.0;
+                continue;
+            }
+            // at[S][j]: shortest path over the set S of chosen indices, ending at j (S holds j).
+            const int m = count;
+            std::vector<double> at(static_cast<std::size_t>(1u << m) * m, 1e18);
+            const int starts = closed ? 1 : m; // a closed tour may start anywhere: at chosen[0]
+            for (int j = 0; j < starts; ++j) at[(std::size_t(1) << j) * m + j] = 0.0;
+            for (unsigned S = 1; S < (1u << m); ++S)
+                for (int j = 0; j < m; ++j) {
+                    const double here = at[static_cast<std::size_t>(S) * m + j];
+                    if (!(S >> j & 1) || here >= 1e17) continue;
+                    if (S == (1u << m) - 1) best = std::min(best, here + (closed ? g.routes(chosen[j], chosen[0]) : 0.0));
+                    for (int t = 0; t < m; ++t)
+                        if (!(S >> t & 1)) {
+                            double& next = at[static_cast<std::size_t>(S | 1u << t) * m + t];
+                            next = std::min(next, here + g.routes(chosen[j], chosen[t]));
+                        }
+                }
+        }
+        if (best < 1e17) return {count, best};
+    }
+    return {0, 0.0};
+}
+
 } // namespace
 
 TEST_CASE("TwoStep picks the fewest connected standpoints and their shortest tour") {
@@ -469,33 +512,6 @@ void check_stages(const scan::plan& p) {
     }
 }
 
-/// `rows` on a grid of w x h candidates 1 m apart (id = x + w y), registrable
-/// between neighbours, Euclidean routes: grid_scene of any size.
-geometry::scene_geometry large_grid_scene(int w, int h, const std::vector<std::vector<int>>& rows) {
-    geometry::scene_geometry g;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) g.candidates.push_back({double(x), double(y)});
-    const int n = w * h;
-    for (int v = 0; v < n; ++v) {
-        if (v % w + 1 < w) g.registrability.push_back({v, v + 1, 1.0, 25.0, 30.0});
-        if (v + w < n) g.registrability.push_back({v, v + w, 1.0, 25.0, 30.0});
-    }
-    for (const auto& r : rows) {
-        geometry::wall_segment s;
-        s.observers = r;
-        s.length = 1.0;
-        g.segments.push_back(s);
-    }
-    g.routes.candidates = g.candidates;
-    g.routes.distance.assign(static_cast<std::size_t>(n) * n, 0.0);
-    g.routes.last_corner.assign(static_cast<std::size_t>(n) * n, -1);
-    for (int a = 0; a < n; ++a)
-        for (int b = 0; b < n; ++b)
-            g.routes.distance[static_cast<std::size_t>(a) * n + b] =
-                std::hypot(g.candidates[a].x - g.candidates[b].x, g.candidates[a].y - g.candidates[b].y);
-    return g;
-}
-
 } // namespace
 
 TEST_CASE("auto gives the brute-force optimum on the grid scenes, proven, never worse than TwoStep or LocalSearch") {
@@ -642,7 +658,7 @@ TEST_CASE("auto stopped (the stop flag) in any stage returns the best plan so fa
 TEST_CASE("auto skips OneStep beyond its 700 candidates and keeps LocalSearch's plan (no error)") {
     // 27 x 26 = 702 candidates; the four rows make a small connected plan near one corner.
     const int w = 27;
-    const auto g = large_grid_scene(w, 26, {{0}, {3}, {3 * w}, {3 + 3 * w, 4 + 3 * w}});
+    const auto g = scanplan::test::grid_scene_of_size(w, 26, {{0}, {3}, {3 * w}, {3 + 3 * w, 4 + 3 * w}});
     scan::plan_options one;
     one.method = scan::plan_method::onestep;
     CHECK_THROWS_AS(scan::solve_plan(g, one), scanplan::invalid_argument);
@@ -666,4 +682,65 @@ TEST_CASE("auto skips OneStep beyond its 700 candidates and keeps LocalSearch's 
     const scan::plan t = scan::solve_plan(g, two);
     CHECK(p.standpoints.size() == t.standpoints.size());
     CHECK(p.tour_length <= t.tour_length + 1e-9);
+}
+
+TEST_CASE("every method against brute force with fixed standpoints, closed and open routes, redundancy 1 and 2") {
+    // Random grid scenes with one or two fixed standpoints: the count (fixed ones included) and its
+    // bound, the proof flags, and the tour of the exact methods are the enumerated optimum's;
+    // LocalSearch's and TwoStep's plans are valid and never better than it.
+    std::mt19937 rng(1217);
+    int proven_onestep = 0, cases = 0;
+    for (int instance = 0; instance < 6; ++instance) {
+        auto g = grid_scene(random_rows(rng, 3, 4, 4), instance % 2 == 0);
+        g.fixed = {static_cast<int>(rng() % 12)};
+        if (instance % 3 == 0) {
+            const int second = static_cast<int>(rng() % 12);
+            if (second != g.fixed[0]) g.fixed.push_back(second);
+        }
+        for (int k : {1, 2})
+            for (bool closed : {true, false}) {
+                CAPTURE(instance);
+                CAPTURE(k);
+                CAPTURE(closed);
+                const auto [count, tour] = brute_force_plan(g, k, closed);
+                for (scan::plan_method method : {scan::plan_method::twostep, scan::plan_method::onestep,
+                                                 scan::plan_method::localsearch, scan::plan_method::automatic}) {
+                    CAPTURE(scan::to_string(method));
+                    scan::plan_options opt;
+                    opt.method = method;
+                    opt.redundancy = k;
+                    opt.closed_tour = closed;
+                    const scan::plan p = scan::solve_plan(g, opt);
+                    if (count == 0) {
+                        CHECK(p.status == termination::infeasible);
+                        continue;
+                    }
+                    ++cases;
+                    REQUIRE_FALSE(p.standpoints.empty());
+                    check_valid_plan(g, p, closed);
+                    for (int f : g.fixed) CHECK(std::find(p.standpoints.begin(), p.standpoints.end(), f) != p.standpoints.end());
+                    CHECK(after_pruning_k_edge_connected(g, p.standpoints, k));
+                    CHECK(static_cast<int>(p.standpoints.size()) == count); // TwoStep's level 1 is exact here
+                    CHECK(p.bound_standpoints >= count - 0.5);              // and proven, fixed ones counted
+                    CHECK(p.bound_standpoints <= count + 1e-9);
+                    CHECK(p.tour_length >= tour - 1e-9);
+                    CHECK(p.bound_tour_length <= p.tour_length + 1e-9);
+                    if (method == scan::plan_method::twostep) {
+                        CHECK(p.optimal); // both levels proven: its tour is the best for its standpoints
+                    } else if (method == scan::plan_method::localsearch) {
+                        CHECK_FALSE(p.optimal);
+                        CHECK(p.status == termination::feasible);
+                    } else { // OneStep and auto prove the hierarchy's optimum
+                        CHECK(p.optimal);
+                        CHECK(p.status == termination::optimal);
+                        CHECK(p.gap == doctest::Approx(0.0));
+                        CHECK(p.tour_length == doctest::Approx(tour));
+                        CHECK(p.bound_tour_length <= tour + 1e-9);
+                        proven_onestep += method == scan::plan_method::onestep && p.optimal;
+                    }
+                }
+            }
+    }
+    CHECK(cases >= 40); // most instances are feasible: the test compares something
+    CHECK(proven_onestep >= 10);
 }

@@ -9,11 +9,12 @@
 
 namespace scanplan::test {
 
-/// Registrable between grid neighbours (and diagonals when `diagonals`);
-/// one wall segment of length 1 per row of observers.
-inline geometry::scene_geometry grid_scene(const std::vector<std::vector<int>>& rows, bool diagonals = false) {
+/// A w x h grid of candidates 1 m apart (id = x + w y), registrable between
+/// grid neighbours (and diagonals when `diagonals`), one wall segment of
+/// length 1 per row of observers, Euclidean routes.
+inline geometry::scene_geometry grid_scene_of_size(int w, int h, const std::vector<std::vector<int>>& rows,
+                                                   bool diagonals = false) {
     geometry::scene_geometry g;
-    const int w = 4, h = 3;
     for (int y = 0; y < h; ++y)
         for (int x = 0; x < w; ++x) g.candidates.push_back({double(x), double(y)});
     const int n = w * h;
@@ -30,13 +31,18 @@ inline geometry::scene_geometry grid_scene(const std::vector<std::vector<int>>& 
         g.segments.push_back(s);
     }
     g.routes.candidates = g.candidates;
-    g.routes.distance.assign(static_cast<std::size_t>(n * n), 0.0);
-    g.routes.last_corner.assign(static_cast<std::size_t>(n * n), -1);
+    g.routes.distance.assign(static_cast<std::size_t>(n) * n, 0.0);
+    g.routes.last_corner.assign(static_cast<std::size_t>(n) * n, -1);
     for (int a = 0; a < n; ++a)
         for (int b = 0; b < n; ++b)
-            g.routes.distance[a * n + b] = std::hypot(g.candidates[a].x - g.candidates[b].x,
-                                                      g.candidates[a].y - g.candidates[b].y);
+            g.routes.distance[static_cast<std::size_t>(a) * n + b] =
+                std::hypot(g.candidates[a].x - g.candidates[b].x, g.candidates[a].y - g.candidates[b].y);
     return g;
+}
+
+/// The planner tests' grid: 4 x 3 candidates (grid_scene_of_size).
+inline geometry::scene_geometry grid_scene(const std::vector<std::vector<int>>& rows, bool diagonals = false) {
+    return grid_scene_of_size(4, 3, rows, diagonals);
 }
 
 } // namespace scanplan::test

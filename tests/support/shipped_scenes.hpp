@@ -5,7 +5,7 @@
 #include "known_answers.hpp"
 
 #include <scanplan/geometry/compute_scene_geometry.hpp>
-#include <scanplan/io/scene.hpp>
+#include <scanplan/survey_io/scene.hpp>
 
 #include <string>
 

@@ -186,8 +186,9 @@ inline std::string threshold_list(const std::vector<metric_parameter>& p, const 
 /// which one registrability component covers R (redundancy 1), each checked
 /// on the graph that those values give. For a metric that declares none:
 /// nothing found, and a note that says no value can be suggested.
+/// `redundancy`: the plan's k, named in the note when >= 2.
 template <registrability_metric M>
-feasible_parameters search_feasible_parameters(const scene_geometry& g, const M& metric) {
+feasible_parameters search_feasible_parameters(const scene_geometry& g, const M& metric, int redundancy = 1) {
     feasible_parameters out;
     out.metric = metric_name(metric);
     if constexpr (!parameterized_registrability_metric<M>) {
@@ -221,9 +222,9 @@ feasible_parameters search_feasible_parameters(const scene_geometry& g, const M&
         std::snprintf(scale, sizeof scale, "%.6g", *t);
         out.note = "one registrability component covers every coverable wall at " + rule +
                    detail::threshold_list(out.in_force, &out.suggested) + " (the values in force scaled by " + scale + ")";
-        if (g.parameters.redundancy >= 2)
+        if (redundancy >= 2)
             out.note += "; checked for a connected network (redundancy 1), a necessary condition for redundancy " +
-                        std::to_string(g.parameters.redundancy);
+                        std::to_string(redundancy);
         return out;
     }
 }

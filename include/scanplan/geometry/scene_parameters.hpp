@@ -17,8 +17,6 @@ struct scene_parameters {
     double min_wall_overlap = 20.0;  ///< L_min [m]
     double min_floor_overlap = 20.0; ///< A_min [m^2]
     double clearance = 0.5;          ///< epsilon_buff [m]
-    int redundancy = 1;              ///< k of after-pruning-k-edge-connectivity
-    std::string tour = "closed";     ///< "closed" or "open"
     bool observe_floor = false;      ///< every floor face must be seen too
     double coverage_tolerance = 0.0; ///< t [m]: unobserved wall stretches shorter than t are allowed (0: exact)
 };
@@ -44,8 +42,6 @@ inline std::string check(const scene_parameters& p) {
     if (p.min_floor_overlap < 0) return bad("min_floor_overlap", p.min_floor_overlap, "must not be negative");
     if (p.clearance < 0) return bad("clearance", p.clearance, "must not be negative");
     if (p.coverage_tolerance < 0) return bad("coverage_tolerance", p.coverage_tolerance, "must not be negative");
-    if (p.redundancy < 1) return "redundancy must be at least 1";
-    if (p.tour != "closed" && p.tour != "open") return "tour must be \"closed\" or \"open\", got \"" + p.tour + "\"";
     return {};
 }
 

@@ -4,6 +4,7 @@
 
 #include "../core/error.hpp"
 #include "../lp/lp_problem.hpp"
+#include "detail/atomic_file.hpp"
 #include "mps.hpp" // detail::concat, detail::format_number, detail::unique_names
 
 #include <algorithm>
@@ -291,11 +292,7 @@ inline void write_lp(const lp::lp_problem& p, std::ostream& out) {
 /// "file.open_failed" / "file.write_failed".
 inline void write_lp(const lp::lp_problem& p, const std::string& path) {
     p.validate();
-    std::ofstream out(path, std::ios::binary | std::ios::trunc);
-    if (!out) throw io_error("file.open_failed", path, detail::concat("cannot open for writing: ", std::strerror(errno)));
-    write_lp(p, out);
-    out.flush();
-    if (!out) throw io_error("file.write_failed", path, "writing failed");
+    detail::write_file_atomically(path, "file.open_failed", "file.write_failed", [&](std::ostream& out) { write_lp(p, out); });
 }
 
 } // namespace scanplan::io

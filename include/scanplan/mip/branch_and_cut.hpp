@@ -81,7 +81,7 @@ public:
         for (int j = 0; j < n_; ++j) is_int_[j] = prob_.col_kind[j] == lp::var_kind::integer;
         domain_ = node_domain(prob_, is_int_, opt_.tol.integrality);
         locks_ = compute_locks(prob_);
-        integral_objective_ = has_integral_objective();
+        integral_objective_ = has_integral_objective(prob_, is_int_);
         pseudocosts_ = pseudocost_table(n_);
     }
 
@@ -95,6 +95,10 @@ public:
     template <separator S>
     void add_separator(S& s) {
         separation_.add(s);
+    }
+    /// Registers type-erased separators, in order (model::solve's runtime list).
+    void add_separators(std::span<const any_separator> seps) {
+        for (const any_separator& s : seps) separation_.add_erased(s);
     }
 
     void add_heuristic(heuristic h) { heuristics_.push_back(std::move(h)); }
@@ -147,14 +151,6 @@ private:
     using node = detail::search_node;
     enum class node_result { pruned, branched, integral, stopped };
 
-    bool has_integral_objective() const {
-        for (int j = 0; j < n_; ++j) {
-            const double c = prob_.cost[j];
-            if (c != 0.0 && (!is_int_[j] || std::abs(c - std::round(c)) > 1e-12)) return false;
-        }
-        return true;
-    }
-
     double cutoff() const {
         if (incumbent_.empty()) return lp::inf;
         const double tol = std::max(opt_.lim.absolute_gap, opt_.lim.relative_gap * std::abs(incumbent_value_));
@@ -175,11 +171,6 @@ private:
     bool feasible(const std::vector<double>& x) {
         return satisfies_problem(prob_, is_int_, x, opt_.tol.solution_check, opt_.tol.integrality) && separation_.check(x);
     }
-    double objective_of(const std::vector<double>& x) const {
-        double z = prob_.objective_offset;
-        for (int j = 0; j < n_; ++j) z += prob_.cost[j] * x[j];
-        return z;
-    }
 
     /// Accepts x as incumbent if feasible (after rounding integer columns) and better.
     bool try_incumbent(std::vector<double> x, const char* source) {
@@ -191,7 +182,7 @@ private:
             x = std::move(rounded);
         else if (!feasible(x))
             return false;
-        const double z = objective_of(x);
+        const double z = objective_at(prob_, x);
         if (!incumbent_.empty() && z >= incumbent_value_ - opt_.lim.relative_gap * std::max(1.0, std::abs(z))) return false;
         incumbent_ = std::move(x);
         incumbent_value_ = z;
@@ -284,6 +275,7 @@ private:
             }
             nd.bound = std::max(nd.bound, z);
             if (nd.depth == 0) {
+                stats_.root_solved = true;
                 stats_.root_bound = sense_ * z;
                 stats_.root_seconds = clock_.elapsed_s();
                 cut_loop_.drop_slack_cuts(*lp_, n_);

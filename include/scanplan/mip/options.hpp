@@ -46,6 +46,7 @@ struct mip_statistics {
     std::int64_t strong_branchings = 0;
     std::int64_t incumbents = 0;
     std::int64_t reduced_cost_fixings = 0;
+    bool root_solved = false;       ///< the root LP was solved (root_bound and root_seconds are set)
     double root_bound = 0.0;        ///< LP bound after the root cut loop, in the problem's own sense
     double root_seconds = 0.0;
     double seconds = 0.0;

@@ -20,6 +20,11 @@ public:
         seps_.emplace_back(s);
         stats_.push_back({s.name()});
     }
+    /// Registers an already type-erased separator (it still references the user's object).
+    void add_erased(const any_separator& s) {
+        seps_.push_back(s);
+        stats_.push_back({s.name()});
+    }
     bool empty() const { return seps_.empty(); }
     const std::vector<separator_statistics>& statistics() const { return stats_; }
 

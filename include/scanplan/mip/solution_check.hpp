@@ -35,4 +35,22 @@ inline bool satisfies_problem(const lp::lp_problem& p, const std::vector<char>& 
     return true;
 }
 
+/// c'x + offset of p at x (x of p's size).
+inline double objective_at(const lp::lp_problem& p, const std::vector<double>& x) {
+    double z = p.objective_offset;
+    for (int j = 0; j < p.num_cols(); ++j) z += p.cost[j] * x[j];
+    return z;
+}
+
+/// True when every feasible point has an integral objective: only integer
+/// columns have costs, and those are whole numbers (lets the search prune
+/// nodes that cannot be 1 better).
+inline bool has_integral_objective(const lp::lp_problem& p, const std::vector<char>& is_int) {
+    for (int j = 0; j < p.num_cols(); ++j) {
+        const double c = p.cost[j];
+        if (c != 0.0 && (!is_int[j] || std::abs(c - std::round(c)) > 1e-12)) return false;
+    }
+    return true;
+}
+
 } // namespace scanplan::mip

@@ -291,6 +291,17 @@ concept scalable = requires(term_collector& c, T&& t, double s) { c.add(std::for
 
 } // namespace detail
 
+/// Builds a large expression from terms added in any order, repeats allowed:
+///
+///     scanplan::linear_expr_builder length;
+///     for (edge e : edges) length.add(y[e], cost[e]);
+///     m.set_objective(std::move(length).finish());
+///
+/// add(var, coef), add(linear_term), add(linear_expr, scale), add(number);
+/// finish() makes the normal form with one stable sort and merge, O(N log N).
+/// Throws "model.foreign_var" when the terms mix models.
+using linear_expr_builder = detail::term_collector;
+
 inline linear_expr linear_expr::from_terms(std::vector<linear_term> terms, double constant) {
     detail::term_collector c;
     c.reserve(terms.size());

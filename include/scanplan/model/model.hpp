@@ -267,6 +267,16 @@ public:
         if (start_.size() < col_lower_.size()) start_.resize(col_lower_.size(), std::nan(""));
         start_[j] = value;
     }
+    /// The whole MIP start by column (values[j] for var_at(j); size num_vars()).
+    /// Throws model.start_size for another size, model.nonfinite for a non-finite value.
+    void set_start(std::span<const double> values) {
+        if (values.size() != col_lower_.size())
+            throw invalid_argument("model.start_size", "model::set_start: " + std::to_string(values.size()) +
+                                                           " values for " + std::to_string(col_lower_.size()) + " variables");
+        for (double v : values)
+            if (!std::isfinite(v)) throw invalid_argument("model.nonfinite", "model::set_start: value is not finite");
+        start_.assign(values.begin(), values.end());
+    }
     void clear_start() noexcept { start_.clear(); }
     bool has_start() const noexcept { return !start_.empty(); }
     /// The start by column (size num_vars()), or empty without one.

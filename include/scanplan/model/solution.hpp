@@ -43,10 +43,19 @@ public:
     double bound() const noexcept { return bound_; }
     /// Branch-and-cut nodes over every level (0 for an LP).
     std::int64_t nodes() const noexcept { return nodes_; }
+    /// (objective - bound) / max(1, |objective|) of the level solved last, in
+    /// its sense and never negative; infinite without a solution, 0 for an LP
+    /// solved to optimality.
+    double gap() const noexcept { return gap_; }
+    /// The LP bound at the root after its cut loop (branch-and-cut; the
+    /// objective for an optimal LP); NaN when none is known.
+    double root_bound() const noexcept { return root_bound_; }
+    void set_root_bound(double b) noexcept { root_bound_ = b; }
     /// Set by the solver layer.
-    void set_search(double bound, std::int64_t nodes) noexcept {
+    void set_search(double bound, std::int64_t nodes, double gap) noexcept {
         bound_ = bound;
         nodes_ = nodes;
+        gap_ = gap;
     }
 
     /// True when primal values are present (the model may still have no variables).
@@ -101,6 +110,8 @@ private:
     std::vector<double> duals_;
     double bound_ = std::numeric_limits<double>::quiet_NaN();
     std::int64_t nodes_ = 0;
+    double gap_ = std::numeric_limits<double>::infinity();
+    double root_bound_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 } // namespace scanplan

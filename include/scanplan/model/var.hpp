@@ -7,7 +7,9 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string_view>
+#include <vector>
 
 namespace scanplan {
 
@@ -52,6 +54,15 @@ private:
     std::uint32_t model_id_ = 0;
     std::int32_t index_ = -1;
 };
+
+/// The columns of vs in the lowered lp_problem, in order: for parts of the
+/// engine that index a point by column (the graph separators, heuristics).
+inline std::vector<int> columns_of(std::span<const var> vs) {
+    std::vector<int> out;
+    out.reserve(vs.size());
+    for (var v : vs) out.push_back(v.index());
+    return out;
+}
 
 } // namespace scanplan
 

@@ -2,6 +2,7 @@
 // it is unproven, then OneStep, in one time budget; the best plan and the best proven bounds.
 #pragma once
 
+#include "detail/plan_status.hpp"
 #include "local_search.hpp"
 #include "one_step.hpp"
 #include "plan.hpp"
@@ -221,22 +222,16 @@ inline plan solve_auto(const geometry::scene_geometry& g, const plan_options& op
     const bool count_done = count_proven();
     plan out = std::move(best);
     stages[static_cast<std::size_t>(best_stage)].produced = true;
-    const int count = static_cast<int>(out.standpoints.size());
     tour_proven = tour_proven || out.tour_length <= tour_bound * (1.0 + 1e-9) || out.tour_length == 0.0;
     out.method = plan_method::automatic;
     out.stage = stages[static_cast<std::size_t>(best_stage)].name;
     out.stages = std::move(stages);
     out.nodes = nodes;
-    out.bound_standpoints = count_bound;
-    out.bound_tour_length = tour_bound;
-    out.optimal = count_done && tour_proven;
-    out.status = out.optimal              ? termination::optimal
-                 : time.stop_requested() ? termination::interrupted
-                 : limited               ? termination::time_limit
-                                         : termination::feasible;
-    out.gap = out.optimal    ? 0.0
-              : !count_done ? std::max(0.0, count - count_bound) / std::max(1, count)
-                            : std::max(0.0, out.tour_length - tour_bound) / std::max(1.0, out.tour_length);
+    const termination open = time.stop_requested() ? termination::interrupted
+                             : limited               ? termination::time_limit
+                                                     : termination::feasible;
+    detail::compose_status(out, {{count_done ? termination::optimal : open, count_bound},
+                                 {tour_proven ? termination::optimal : open, tour_bound}});
     out.time_s = clock.elapsed_s();
     opt.log(log_level::info, "auto: plan from " + out.stage + ": " + detail::plan_text(out) + ", " +
                                  std::string(to_string(out.status)));

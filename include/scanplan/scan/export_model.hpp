@@ -5,6 +5,7 @@
 #include "../core/error.hpp"
 #include "../geometry/scene_geometry.hpp"
 #include "../lp/lp_problem.hpp"
+#include "../model/model.hpp"
 #include "detail/coverage_rows.hpp"
 #include "detail/network_model.hpp"
 #include "detail/tour_level.hpp"
@@ -44,14 +45,6 @@ struct exported_model {
 };
 
 namespace detail {
-
-/// prefix + a (+ "_" + b): a column or row name (built by append: no GCC 12 -Wrestrict noise).
-inline std::string label(std::string_view prefix, const std::string& a, const std::string& b = {}) {
-    std::string s(prefix);
-    s.append(a);
-    if (!b.empty()) s.append("_").append(b);
-    return s;
-}
 
 /// 10^k, the smallest power of ten >= v (v >= 1).
 inline double power_of_ten_at_least(double v) {
@@ -152,36 +145,16 @@ inline exported_model export_one_step_model(const geometry::scene_geometry& g, c
     np.paper = true;
     const std::vector<char> lone = lone_standpoints(g, np.rows);
 
-    lp::lp_problem& p = em.problem;
-    p.name = "scanplan_onestep";
-    lp::problem_builder build(p);
-    const detail::network_columns c = detail::add_network(build, np, W);
-    em.x = c.x;
-    std::vector<std::string>& row_names = p.row_names;
-    {
-        std::size_t i = 0;
-        for (std::size_t r = 0; r < np.rows.size(); ++r) row_names[i++] = detail::label("cover", std::to_string(r));
-        if (c.w_begin >= 0) {
-            row_names[i++] = "one_sink";
-            for (int v = 0; v < n; ++v) row_names[i++] = detail::label("sink", std::to_string(v));
-            for (int v = 0; v < n; ++v) {
-                row_names[i++] = detail::label("regout", std::to_string(v));
-                row_names[i++] = detail::label("regbal", std::to_string(v));
-            }
-            for (std::size_t e = 0; e < np.registration.size(); ++e) {
-                const auto [a, b] = np.registration[e];
-                p.col_names[c.f_begin + 2 * e] = detail::label("f", std::to_string(a), std::to_string(b));
-                p.col_names[c.f_begin + 2 * e + 1] = detail::label("f", std::to_string(b), std::to_string(a));
-            }
-        }
-    }
+    model md("scanplan_onestep");
+    const detail::network_vars c = detail::add_network(md, np, true);
+    em.x = columns_of(c.x);
     auto node_name = [&](int v) { return v == n ? std::string("depot") : std::to_string(v); };
 
     // Tour nodes 0..n-1 are the candidates, n the depot (open tours).
     const bool depot = !opt.closed_tour;
     const int N = n + (depot ? 1 : 0);
-    std::vector<int> xcol = c.x;
-    if (depot) xcol.push_back(build.add_col(0.0, 1.0, 1.0, "depot", lp::var_kind::integer));
+    std::vector<var> x = c.x;
+    if (depot) x.push_back(md.add_integer(1.0, 1.0, "depot"));
     for (int a = 0; a < n; ++a)
         for (int b = a + 1; b < n; ++b) {
             const double cost = g.routes(a, b);
@@ -189,55 +162,62 @@ inline exported_model export_one_step_model(const geometry::scene_geometry& g, c
         }
     if (depot)
         for (int a = 0; a < n; ++a) em.edges.push_back({a, n, 0.0, 0.0, lone[a] ? 2.0 : 1.0});
-    for (const auto& e : em.edges)
-        em.y.push_back(build.add_col(e.cost, e.lower, e.upper, detail::label("y", node_name(e.a), node_name(e.b)), lp::var_kind::integer));
+    std::vector<var> y;
+    linear_expr_builder objective;
+    objective.add(detail::chosen_free_nodes(np, c), W);
+    for (const auto& e : em.edges) {
+        y.push_back(md.add_integer(e.lower, e.upper, detail::label("y", node_name(e.a), node_name(e.b))));
+        objective.add(y.back(), e.cost);
+    }
+    em.y = columns_of(y);
 
     // Degree rows y(delta(v)) + 2 s_v - 2 x_v = 0.
-    std::vector<int> degree(N);
+    std::vector<linear_expr> degree(N);
     for (int v = 0; v < N; ++v) {
-        degree[v] = build.add_row(0.0, 0.0, detail::label("deg", node_name(v)));
-        build.add(degree[v], xcol[v], -2.0);
-        if (!depot && lone[v]) build.add(degree[v], build.add_col(0.0, 0.0, 1.0, detail::label("s", std::to_string(v)), lp::var_kind::integer), 2.0);
+        degree[v] = -2.0 * x[v];
+        if (!depot && lone[v]) degree[v] += 2.0 * md.add_integer(0.0, 1.0, detail::label("s", std::to_string(v)));
     }
     for (std::size_t e = 0; e < em.edges.size(); ++e) {
-        build.add(degree[em.edges[e].a], em.y[e], 1.0);
-        build.add(degree[em.edges[e].b], em.y[e], 1.0);
+        degree[em.edges[e].a] += y[e];
+        degree[em.edges[e].b] += y[e];
     }
+    for (int v = 0; v < N; ++v) md.add_constraint(std::move(degree[v]), 0.0, 0.0, detail::label("deg", node_name(v)));
 
     // Tour flow: balance rows inflow - outflow - x_v + N r_v >= 0 (root constant moves to the bound).
     int root = -1; // a constant root, or -1: chosen by the r columns
     if (depot) root = n;
     else if (!g.fixed.empty()) root = g.fixed.front();
-    std::vector<int> balance(N);
+    std::vector<var> r; // root indicators r_v (no constant root)
+    if (root < 0)
+        for (int v = 0; v < n; ++v) r.push_back(md.add_integer(0.0, 1.0, detail::label("r", std::to_string(v))));
+    std::vector<linear_expr_builder> balance(N), capacity(em.edges.size());
     for (int v = 0; v < N; ++v) {
-        const bool is_root = v == root;
-        balance[v] = build.add_row(is_root ? -static_cast<double>(N) : 0.0, lp::inf, detail::label("tbal", node_name(v)));
-        build.add(balance[v], xcol[v], -1.0);
-    }
-    if (root < 0) {
-        const int one_root = build.add_row(1.0, 1.0, "one_root");
-        for (int v = 0; v < n; ++v) {
-            const int r = build.add_col(0.0, 0.0, 1.0, detail::label("r", std::to_string(v)), lp::var_kind::integer);
-            build.add(one_root, r, 1.0);
-            build.add(balance[v], r, static_cast<double>(N));
-            const int i = build.add_row(-lp::inf, 0.0, detail::label("rootx", std::to_string(v))); // r_v <= x_v
-            build.add(i, r, 1.0);
-            build.add(i, xcol[v], -1.0);
-        }
+        balance[v].add(x[v], -1.0);
+        if (root < 0) balance[v].add(r[v], static_cast<double>(N));
     }
     for (std::size_t e = 0; e < em.edges.size(); ++e) {
         const int a = em.edges[e].a, b = em.edges[e].b;
-        const int cap = build.add_row(-lp::inf, 0.0, detail::label("tcap", node_name(a), node_name(b))); // g_ab + g_ba - (N-1) y <= 0
-        build.add(cap, em.y[e], -static_cast<double>(N - 1));
+        capacity[e].add(y[e], -static_cast<double>(N - 1)); // g_ab + g_ba - (N-1) y <= 0
         for (auto [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
-            const int f = build.add_col(0.0, 0.0, lp::inf, detail::label("g", node_name(from), node_name(to)), lp::var_kind::continuous);
-            build.add(cap, f, 1.0);
-            build.add(balance[to], f, 1.0);
-            build.add(balance[from], f, -1.0);
+            const var f = md.add_continuous(0.0, inf, detail::label("g", node_name(from), node_name(to)));
+            capacity[e].add(f);
+            balance[to].add(f);
+            balance[from].add(f, -1.0);
         }
     }
-    build.finish();
-    p.validate();
+    for (int v = 0; v < N; ++v)
+        md.add_constraint(std::move(balance[v]).finish(), v == root ? -static_cast<double>(N) : 0.0, inf,
+                          detail::label("tbal", node_name(v)));
+    if (root < 0) {
+        md.add_constraint(sum(r), 1.0, 1.0, "one_root");
+        for (int v = 0; v < n; ++v) md.add_constraint(r[v] - x[v], -inf, 0.0, detail::label("rootx", std::to_string(v))); // r_v <= x_v
+    }
+    for (std::size_t e = 0; e < em.edges.size(); ++e)
+        md.add_constraint(std::move(capacity[e]).finish(), -inf, 0.0,
+                          detail::label("tcap", node_name(em.edges[e].a), node_name(em.edges[e].b)));
+    md.set_objective(std::move(objective).finish());
+    em.problem = md.lower();
+    em.problem.validate();
     return em;
 }
 

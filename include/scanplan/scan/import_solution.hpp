@@ -7,6 +7,7 @@
 #include "../geometry/scene_geometry.hpp"
 #include "detail/coverage_rows.hpp"
 #include "detail/plan_assembly.hpp"
+#include "detail/plan_status.hpp"
 #include "export_model.hpp"
 #include "plan.hpp"
 #include "plan_options.hpp"
@@ -198,12 +199,11 @@ inline plan plan_from_solution(const geometry::scene_geometry& g, const plan_opt
                     std::to_string(static_cast<long long>(free_count)) + " + " + std::to_string(out.tour_length) + " = " +
                     std::to_string(expected) + " (W = " + std::to_string(W) +
                     "; was the model exported from this scene with the same flags?)");
-    out.optimal = s.optimal;
-    out.status = s.stopped_by;
-    if (s.optimal) {
-        out.bound_standpoints = static_cast<double>(chosen.size());
-        out.bound_tour_length = out.tour_length;
-    }
+    // One weighted objective: a proven optimum proves both levels; otherwise nothing is proven.
+    if (s.optimal)
+        detail::compose_status(out, {{termination::optimal, static_cast<double>(chosen.size())}, {termination::optimal, out.tour_length}});
+    else
+        detail::compose_status(out, {{s.stopped_by, 0.0}, {s.stopped_by, 0.0}});
     return out;
 }
 

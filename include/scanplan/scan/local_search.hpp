@@ -4,6 +4,7 @@
 
 #include "detail/cover_level.hpp"
 #include "detail/planning_kit.hpp"
+#include "detail/plan_status.hpp"
 #include "detail/tour_level.hpp"
 #include "plan.hpp"
 #include "plan_options.hpp"
@@ -237,11 +238,10 @@ inline plan solve_local_search(const geometry::scene_geometry& g, const plan_opt
     detail::set_route(out, g, route);
     opt.log(log_level::info, "local search: " + std::to_string(improvements) + " improving steps, route " +
                                  std::to_string(initial) + " m -> " + std::to_string(out.tour_length) + " m");
-    out.status = stopped ? (opt.lim.time.stop_requested() ? termination::interrupted : termination::time_limit)
-                         : termination::feasible; // the search finished; the plan is not proven optimal
-    out.optimal = false;
-    out.bound_tour_length = 0.0;
-    out.gap = 0.0;
+    // The count as the start proved it (for the route's count now); no tour bound: a heuristic.
+    const termination tour = stopped ? (opt.lim.time.stop_requested() ? termination::interrupted : termination::time_limit)
+                                     : termination::feasible;
+    detail::compose_status(out, {detail::count_proof_of(out), {tour, 0.0}});
     out.time_s = clock.elapsed_s();
     return out;
 }

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "detail/planning_kit.hpp"
+#include "detail/plan_status.hpp"
 #include "detail/tour_bounds.hpp"
 #include "detail/tour_level.hpp"
 #include "plan.hpp"
@@ -54,7 +55,6 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
         return out;
     }
     const int z1 = static_cast<int>(first.standpoints.size());
-    const bool level1_proven = first.bound_standpoints >= z1 - 0.5;
 
     detail::network_problem np = detail::scene_network(g, opt);
     detail::tour_problem tp;
@@ -104,10 +104,8 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
                                      std::to_string(pairs - static_cast<long>(tp.edges.size())) + " of " +
                                      std::to_string(pairs) + " steps (left out)");
     if (stop_requested()) { // the start plan, with the bound on every route
-        out.status = termination::interrupted;
-        out.optimal = false;
-        out.bound_tour_length = route_bound; // as below when the search stops: not the start's own tour bound
-        out.gap = std::max(0.0, out.tour_length - out.bound_tour_length) / std::max(1.0, out.tour_length);
+        // As below when the search stops: the bound on every route, not the start's own tour bound.
+        detail::compose_status(out, {detail::count_proof_of(first), {termination::interrupted, route_bound}});
         out.time_s = clock.elapsed_s();
         return out;
     }
@@ -117,17 +115,21 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
     if (tp.depot) cycle.insert(cycle.begin(), n);
     const detail::level_result r = detail::solve_tour_level(np, tp, cycle, {opt.lim, opt.log, opt.seed});
     out.nodes += r.nodes;
+    out.tour_search.ran = true;
+    out.tour_search.root_bound = r.root_bound;
+    out.tour_search.route_bound = route_bound;
+    out.tour_search.candidates = n;
+    out.tour_search.live_candidates = n - static_cast<int>(std::count(np.banned.begin(), np.banned.end(), 1));
+    out.tour_search.pairs = pairs;
+    out.tour_search.live_pairs = static_cast<long>(tp.edges.size()) - (tp.depot ? n : 0);
     if (r.has_solution) {
         std::vector<int> order = r.order;
         if (tp.depot) order.erase(order.begin());
         detail::set_route(out, g, std::move(order));
     }
-    out.status = !level1_proven && r.status == termination::optimal ? first.status : r.status;
-    out.optimal = level1_proven && r.status == termination::optimal;
-    out.bound_tour_length = r.status == termination::optimal ? r.bound : std::max(r.bound, route_bound);
-    out.gap = r.status == termination::optimal
-                  ? r.gap
-                  : std::max(0.0, out.tour_length - out.bound_tour_length) / std::max(1.0, out.tour_length);
+    // The tour bound holds for every plan with the start's number of standpoints.
+    detail::compose_status(out, {detail::count_proof_of(first),
+                                 {r.status, r.status == termination::optimal ? r.bound : std::max(r.bound, route_bound)}});
     out.time_s = clock.elapsed_s();
     return out;
 }

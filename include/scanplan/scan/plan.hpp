@@ -42,6 +42,19 @@ struct stage_report {
     std::string note;                          ///< why it was skipped or failed, in words
 };
 
+/// What OneStep's exact tour search saw (its level 2): the root LP bound and
+/// how much of the model the fixing rules left live. `ran` is false for the
+/// other methods and when the search did not start.
+struct tour_search_report {
+    bool ran = false;
+    double root_bound = 0.0;   ///< the LP bound on the tour after the root's cut loop [m]
+    double route_bound = 0.0;  ///< the combinatorial bound on every route (detail::tour_bounds) [m]
+    int candidates = 0;        ///< candidates of the scene
+    int live_candidates = 0;   ///< not left out by the bounds (the start's standpoints always live)
+    long pairs = 0;            ///< reachable candidate pairs
+    long live_pairs = 0;       ///< pairs kept as tour edges
+};
+
 struct plan {
     plan_method method = plan_method::twostep; ///< the method that made it (to_string: "twostep", ..., "auto")
     termination status = termination::not_solved;
@@ -50,9 +63,9 @@ struct plan {
     double tour_length = 0.0;                  ///< geodesic length of the route [m]
     bool closed_tour = true;                   ///< back to the first standpoint
     bool optimal = false;                      ///< every objective level proven optimal
-    double gap = 0.0;                          ///< relative gap of the last level solved
+    double gap = 0.0;                          ///< relative gap of the first level not proven: the count's, then the tour's (0: optimal)
     double bound_standpoints = 0.0;            ///< proven lower bound on the number of standpoints
-    double bound_tour_length = 0.0;            ///< proven lower bound on the tour (for these standpoints)
+    double bound_tour_length = 0.0;            ///< proven lower bound on the tour: TwoStep's for these standpoints, OneStep's and auto's for every plan of this count; 0: none
     int redundancy = 1;                        ///< 1 connected, k >= 2 after-pruning-k-edge-connected
     long long nodes = 0;                       ///< branch-and-cut nodes over all levels
     double time_s = 0.0;
@@ -64,6 +77,8 @@ struct plan {
     /// (both empty for the other methods).
     std::string stage;
     std::vector<stage_report> stages;
+    /// OneStep, LS+OneStep and auto's OneStep stage: the exact tour search's figures.
+    tour_search_report tour_search;
 };
 
 } // namespace scanplan::scan

@@ -16,18 +16,21 @@
 namespace scanplan::io::detail {
 
 /// Writes `path` through `path.tmp` and an atomic rename: a reader sees the old
-/// file or the whole new one, never half of it. Throws io_error("<id>").
-inline void write_file_atomically(const std::string& path, const std::string& id,
+/// file or the whole new one, never half of it (every file scanplan writes
+/// goes through here). Throws io_error(open_id) when the file cannot be
+/// created, io_error(write_id) when writing, closing or renaming fails.
+inline void write_file_atomically(const std::string& path, const std::string& open_id, const std::string& write_id,
                                   const std::function<void(std::ostream&)>& write) {
     const std::string tmp = path + ".tmp";
-    auto fail = [&](const std::string& why) {
+    auto fail_as = [&](const std::string& id, const std::string& why) {
         std::error_code ignored;
         std::filesystem::remove(tmp, ignored);
         throw io_error(id, path, why);
     };
+    auto fail = [&](const std::string& why) { fail_as(write_id, why); };
     {
         std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) fail(std::string("cannot create ").append(tmp).append(": ").append(std::strerror(errno)));
+        if (!out) fail_as(open_id, std::string("cannot create ").append(tmp).append(": ").append(std::strerror(errno)));
         try {
             write(out);
         } catch (...) {
@@ -44,6 +47,12 @@ inline void write_file_atomically(const std::string& path, const std::string& id
     std::error_code ec;
     std::filesystem::rename(tmp, path, ec);
     if (ec) fail(std::string("cannot rename ").append(tmp).append(": ").append(ec.message()));
+}
+
+/// The same with one error id for every failure.
+inline void write_file_atomically(const std::string& path, const std::string& id,
+                                  const std::function<void(std::ostream&)>& write) {
+    write_file_atomically(path, id, id, write);
 }
 
 } // namespace scanplan::io::detail

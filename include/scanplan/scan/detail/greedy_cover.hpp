@@ -3,6 +3,7 @@
 #pragma once
 
 #include "../../graph/algorithms.hpp"
+#include "../../mip/heuristics.hpp"
 #include "network_model.hpp"
 
 #include <algorithm>
@@ -213,12 +214,13 @@ inline std::vector<int> greedy_redundant_cover(const network_problem& np, std::s
     return out;
 }
 
-/// greedy_cover as a branch-and-cut heuristic for the covering level (node
-/// columns first): proposes the greedy plan of the node LP's x when it has
-/// fewer nodes than the incumbent; runs on the first 50 calls and then every 20th.
-inline mip::heuristic greedy_cover_heuristic(const network_problem& np, int num_columns) {
+/// greedy_cover as a branch-and-cut heuristic for the covering level of
+/// the model whose network part is `nv` (node columns first, num_columns in
+/// all): proposes the greedy plan of the node LP's x when it has fewer
+/// nodes than the incumbent; runs on the first 50 calls and then every 20th.
+inline mip::heuristic greedy_cover_heuristic(const network_problem& np, const network_vars& nv, int num_columns) {
     auto calls = std::make_shared<long>(0);
-    return [np, num_columns, calls](const mip::heuristic_context& ctx, std::vector<std::vector<double>>& out) {
+    return [np, nv, num_columns, calls](const mip::heuristic_context& ctx, std::vector<std::vector<double>>& out) {
         const long k = (*calls)++;
         if (k >= 50 && k % 20 != 0) return;
         const auto chosen = greedy_cover(np, ctx.lp_x.first(static_cast<std::size_t>(np.nodes)));
@@ -227,9 +229,7 @@ inline mip::heuristic greedy_cover_heuristic(const network_problem& np, int num_
         for (int v : chosen) free_count += (np.fixed.empty() || !np.fixed[v]) ? 1 : 0;
         if (!(free_count < ctx.incumbent_value - 0.5)) return;
         std::vector<double> x(static_cast<std::size_t>(num_columns), 0.0);
-        network_columns c;
-        for (int v = 0; v < np.nodes; ++v) c.x.push_back(v);
-        start_network(x, np, c, chosen);
+        start_network(x, np, nv, chosen);
         out.push_back(std::move(x));
     };
 }

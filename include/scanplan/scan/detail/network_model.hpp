@@ -7,8 +7,8 @@
 #include "../../core/status.hpp"
 #include "../../graph/bridge_separator.hpp"
 #include "../../graph/connectivity_separator.hpp"
-#include "../../lp/lp_problem.hpp"
-#include "../../mip/branch_and_cut.hpp"
+#include "../../model/model.hpp"
+#include "../../model/solve.hpp"
 #include "../../graph/induced_connectivity_separator.hpp"
 
 #include <algorithm>
@@ -18,6 +18,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -49,104 +50,100 @@ inline int capped_redundancy(int k, int nodes, const std::vector<std::pair<int, 
     return std::max(1, std::min(k, most + 1));
 }
 
-/// Where the covering part lives in an lp_problem.
-struct network_columns {
-    std::vector<int> x;                 ///< per node
-    std::vector<int> z;                 ///< per registration edge (redundancy >= 2)
-    std::vector<int> d;                 ///< per node: 1 when it keeps degree >= 2 (redundancy >= 3)
-    int w_begin = -1;                   ///< paper: the sink columns w_v = w_begin + v
-    int f_begin = -1;                   ///< paper: flows f_ab = f_begin + 2e, f_ba = f_begin + 2e + 1
+/// Where the covering part lives in its model: the variable families,
+/// indexed by node or by registration edge.
+struct network_vars {
+    std::vector<var> x; ///< per node: chosen
+    std::vector<var> z; ///< per registration edge: both ends chosen (redundancy >= 2)
+    std::vector<var> d; ///< per node: keeps degree >= 2 in the network (redundancy >= 3)
+    std::vector<var> w; ///< paper: per node, the flow's sink
+    std::vector<var> f; ///< paper: per registration edge e, the flows a -> b (2e) and b -> a (2e + 1)
 };
 
-/// Adds the covering part: x columns (cost `x_cost` for free nodes), the
-/// coverage rows, the count row x(free) >= min_chosen, for redundancy >= 2
-/// the edge columns z with z <= x_a, z <= x_b, z >= x_a + x_b - 1, for
-/// redundancy k >= 3 the core columns d_v (binary: v has degree >= 2 in the
-/// network, so it stays after pruning) with d_v <= x_v, 2 d_v <= z(delta(v))
-/// and z(delta(v)) <= 1 + (deg v - 1) d_v, and in the paper formulation the
-/// flow columns and rows of its eqs. (5)-(8).
-inline network_columns add_network(lp::problem_builder& build, const network_problem& np, double x_cost) {
-    network_columns c;
-    for (int v = 0; v < np.nodes; ++v) {
-        const bool fixed = !np.fixed.empty() && np.fixed[v], banned = !np.banned.empty() && np.banned[v];
-        c.x.push_back(build.add_col(fixed ? 0.0 : x_cost, fixed ? 1.0 : 0.0, banned && !fixed ? 0.0 : 1.0,
-                              std::string("x").append(std::to_string(v)), lp::var_kind::integer));
-    }
-    for (const auto& r : np.rows) {
-        const int i = build.add_row(1.0, lp::inf);
-        for (int v : r) build.add(i, c.x[v], 1.0);
-    }
-    if (np.min_chosen > 0) {
-        const int i = build.add_row(static_cast<double>(np.min_chosen), lp::inf);
-        for (int v = 0; v < np.nodes; ++v)
-            if (np.fixed.empty() || !np.fixed[v]) build.add(i, c.x[v], 1.0);
-    }
+/// prefix + a (+ "_" + b): a column or row name (built by append: no GCC 12 -Wrestrict noise).
+inline std::string label(std::string_view prefix, const std::string& a, const std::string& b = {}) {
+    std::string s(prefix);
+    s.append(a);
+    if (!b.empty()) s.append("_").append(b);
+    return s;
+}
+
+/// The number of chosen free (not fixed) nodes, the cover level's objective.
+inline linear_expr chosen_free_nodes(const network_problem& np, const network_vars& nv) {
+    linear_expr e;
+    for (int v = 0; v < np.nodes; ++v)
+        if (np.fixed.empty() || !np.fixed[v]) e += nv.x[v];
+    return e;
+}
+
+/// Adds the covering part to m: the x variables (fixed nodes at 1, banned
+/// at 0), the coverage rows x(row) >= 1, the count row x(free) >= min_chosen,
+/// for redundancy >= 2 the edge variables z with z <= x_a, z <= x_b,
+/// z >= x_a + x_b - 1, for redundancy k >= 3 the core variables d_v (binary:
+/// v has degree >= 2 in the network, so it stays after pruning) with
+/// d_v <= x_v, 2 d_v <= z(delta(v)) and z(delta(v)) <= 1 + (deg v - 1) d_v,
+/// and in the paper formulation the flow variables and rows of its eqs.
+/// (5)-(8). Node variables come first (x_v is column v of a fresh model).
+/// `row_names`: name the coverage and flow rows and the flow columns as
+/// the exported model documents them (export_model.hpp).
+inline network_vars add_network(model& md, const network_problem& np, bool row_names = false) {
+    network_vars c;
     const int m = np.nodes;
+    auto name = [&](std::string_view prefix, const std::string& a, const std::string& b = {}) {
+        return row_names ? label(prefix, a, b) : std::string();
+    };
+    for (int v = 0; v < m; ++v) {
+        const bool fixed = !np.fixed.empty() && np.fixed[v], banned = !np.banned.empty() && np.banned[v];
+        c.x.push_back(md.add_integer(fixed ? 1.0 : 0.0, banned && !fixed ? 0.0 : 1.0, label("x", std::to_string(v))));
+    }
+    for (std::size_t r = 0; r < np.rows.size(); ++r)
+        md.add_constraint(sum(np.rows[r], [&](int v) { return c.x[v]; }), 1.0, inf, name("cover", std::to_string(r)));
+    if (np.min_chosen > 0) md.add_constraint(chosen_free_nodes(np, c), static_cast<double>(np.min_chosen), inf);
     if (np.redundancy >= 2)
         for (std::size_t e = 0; e < np.registration.size(); ++e) {
             const auto [a, b] = np.registration[e];
-            const int z = build.add_col(0.0, 0.0, 1.0, std::string("z").append(std::to_string(e)), lp::var_kind::integer);
+            const var z = md.add_integer(0.0, 1.0, label("z", std::to_string(e)));
             c.z.push_back(z);
-            for (int end : {a, b}) {
-                const int i = build.add_row(-lp::inf, 0.0);
-                build.add(i, z, 1.0);
-                build.add(i, c.x[end], -1.0);
-            }
-            const int i = build.add_row(-lp::inf, 1.0);
-            build.add(i, c.x[a], 1.0);
-            build.add(i, c.x[b], 1.0);
-            build.add(i, z, -1.0);
+            for (int end : {a, b}) md.add_constraint(z - c.x[end], -inf, 0.0);
+            md.add_constraint(c.x[a] + c.x[b] - z, -inf, 1.0);
         }
     if (np.redundancy >= 3) { // binary z fix d: degree >= 2 forces d = 1, degree <= 1 forces d = 0
-        std::vector<std::vector<int>> z_at(m);
+        std::vector<std::vector<var>> z_at(m);
         for (std::size_t e = 0; e < np.registration.size(); ++e) {
             z_at[np.registration[e].first].push_back(c.z[e]);
             z_at[np.registration[e].second].push_back(c.z[e]);
         }
         for (int v = 0; v < m; ++v) {
-            const int d = build.add_col(0.0, 0.0, 1.0, std::string("d").append(std::to_string(v)), lp::var_kind::integer);
+            const var d = md.add_integer(0.0, 1.0, label("d", std::to_string(v)));
             c.d.push_back(d);
-            const int below_x = build.add_row(-lp::inf, 0.0);
-            build.add(below_x, d, 1.0);
-            build.add(below_x, c.x[v], -1.0);
-            const int two_edges = build.add_row(0.0, lp::inf);
-            build.add(two_edges, d, -2.0);
-            for (int z : z_at[v]) build.add(two_edges, z, 1.0);
+            md.add_constraint(d - c.x[v], -inf, 0.0);                // d_v <= x_v
+            md.add_constraint(sum(z_at[v]) - 2.0 * d, 0.0, inf);     // 2 d_v <= z(delta(v))
             const double deg = static_cast<double>(z_at[v].size());
             if (deg < 2) continue;
-            const int one_edge_unless_core = build.add_row(-lp::inf, 1.0);
-            build.add(one_edge_unless_core, d, -(deg - 1.0));
-            for (int z : z_at[v]) build.add(one_edge_unless_core, z, 1.0);
+            md.add_constraint(sum(z_at[v]) - (deg - 1.0) * d, -inf, 1.0); // z(delta(v)) <= 1 + (deg - 1) d_v
         }
     }
     if (np.paper && m > 1) { // Shirabe's flow: (5) one sink, (6) w <= x, (7) outflow <= (|V|-1) x, (8) balance
-        std::vector<int> w(m);
-        for (int v = 0; v < m; ++v)
-            w[v] = build.add_col(0.0, 0.0, 1.0, std::string("w").append(std::to_string(v)), lp::var_kind::integer);
-        c.w_begin = w[0];
-        const int one_sink = build.add_row(1.0, 1.0);
-        for (int v = 0; v < m; ++v) {
-            build.add(one_sink, w[v], 1.0);
-            const int i = build.add_row(-lp::inf, 0.0);
-            build.add(i, w[v], 1.0);
-            build.add(i, c.x[v], -1.0);
-        }
-        std::vector<int> out_row(m), balance_row(m);
-        for (int v = 0; v < m; ++v) {
-            out_row[v] = build.add_row(-lp::inf, 0.0);
-            build.add(out_row[v], c.x[v], -static_cast<double>(m - 1));
-            balance_row[v] = build.add_row(0.0, lp::inf); // out - in - x + |V| w >= 0
-            build.add(balance_row[v], c.x[v], -1.0);
-            build.add(balance_row[v], w[v], static_cast<double>(m));
-        }
-        c.f_begin = build.problem().num_cols();
-        for (const auto& [a, b] : np.registration)
+        for (int v = 0; v < m; ++v) c.w.push_back(md.add_integer(0.0, 1.0, label("w", std::to_string(v))));
+        std::vector<linear_expr> out(m), balance(m); // out - in - x + |V| w >= 0
+        for (std::size_t e = 0; e < np.registration.size(); ++e) {
+            const auto [a, b] = np.registration[e];
             for (auto [from, to] : {std::pair{a, b}, std::pair{b, a}}) {
-                const int f = build.add_col(0.0, 0.0, lp::inf, {}, lp::var_kind::continuous);
-                build.add(out_row[from], f, 1.0);
-                build.add(balance_row[from], f, 1.0);
-                build.add(balance_row[to], f, -1.0);
+                const var f = md.add_continuous(0.0, inf, name("f", std::to_string(from), std::to_string(to)));
+                c.f.push_back(f);
+                out[from] += f;
+                balance[from] += f;
+                balance[to] -= f;
             }
+        }
+        md.add_constraint(sum(c.w), 1.0, 1.0, row_names ? "one_sink" : "");
+        for (int v = 0; v < m; ++v) md.add_constraint(c.w[v] - c.x[v], -inf, 0.0, name("sink", std::to_string(v)));
+        for (int v = 0; v < m; ++v) {
+            md.add_constraint(std::move(out[v]) - static_cast<double>(m - 1) * c.x[v], -inf, 0.0,
+                              name("regout", std::to_string(v)));
+            md.add_constraint(std::move(balance[v]) - c.x[v] + static_cast<double>(m) * c.w[v], 0.0, inf,
+                              name("regbal", std::to_string(v)));
+        }
     }
     return c;
 }
@@ -172,24 +169,23 @@ private:
 /// (d_s + d_t - 1) between core nodes (Definition 1 for every k).
 class network_separators {
 public:
-    network_separators(const network_problem& np, const network_columns& c) {
+    network_separators(const network_problem& np, const network_vars& c) {
         if (!np.paper) {
             // The node columns are 0..m-1 in every model here; induced_connectivity needs that.
             for (int v = 0; v < np.nodes; ++v)
-                if (c.x[v] != v) throw invalid_argument("scan.internal", "node columns must come first");
+                if (c.x[v].index() != v) throw invalid_argument("scan.internal", "node columns must come first");
             connected_.emplace(np.nodes, np.registration);
         }
-        if (np.redundancy == 2) bridges_.emplace(np.nodes, np.registration, c.z);
-        if (np.redundancy >= 3) core_.emplace(np.nodes, np.registration, c.d, c.z, np.redundancy);
+        if (np.redundancy == 2) bridges_.emplace(np.nodes, np.registration, columns_of(c.z));
+        if (np.redundancy >= 3) core_.emplace(np.nodes, np.registration, columns_of(c.d), columns_of(c.z), np.redundancy);
     }
     network_separators(const network_separators&) = delete;
     network_separators& operator=(const network_separators&) = delete;
 
-    template <class BC>
-    void attach(BC& bc) {
-        if (connected_) bc.add_separator(*connected_);
-        if (bridges_) bc.add_separator(*bridges_);
-        if (core_) bc.add_separator(*core_);
+    void attach(solve_options& o) {
+        if (connected_) o.add_separator(*connected_);
+        if (bridges_) o.add_separator(*bridges_);
+        if (core_) o.add_separator(*core_);
     }
 
 private:
@@ -206,49 +202,54 @@ struct level_result {
     std::vector<int> chosen;   ///< ascending
     std::vector<int> order;    ///< tour order (tour level)
     double objective = 0.0, bound = 0.0, gap = 0.0;
+    double root_bound = 0.0; ///< the LP bound after the root's cut loop (0: none)
     long long nodes = 0;
 };
 
-inline std::vector<int> chosen_nodes(std::span<const double> x, const network_columns& c) {
+inline std::vector<int> chosen_nodes(const solution& s, const network_vars& c) {
     std::vector<int> out;
     for (std::size_t v = 0; v < c.x.size(); ++v)
-        if (x[c.x[v]] > 0.5) out.push_back(static_cast<int>(v));
+        if (s.value(c.x[v]) > 0.5) out.push_back(static_cast<int>(v));
     return out;
 }
 
-/// Solves a level's branch-and-cut and collects what every level reports:
-/// status, nodes, bound, gap and, with a solution, its value and chosen nodes.
-inline level_result solve_level(mip::branch_and_cut<>& bc, const network_columns& c) {
+/// What every level reports of its solve: status, nodes, bound, gap and,
+/// with a solution, its value and chosen nodes.
+inline level_result level_result_of(const solution& s, const network_vars& c) {
     level_result r;
-    r.status = bc.solve();
-    r.nodes = bc.statistics().nodes;
-    r.bound = std::isfinite(bc.bound()) ? bc.bound() : 0.0;
-    r.gap = bc.gap();
-    if (bc.has_solution()) {
+    r.status = s.status();
+    r.nodes = s.nodes();
+    r.bound = std::isfinite(s.bound()) ? s.bound() : 0.0;
+    r.gap = s.gap();
+    r.root_bound = std::isfinite(s.root_bound()) ? s.root_bound() : 0.0;
+    if (s.has_values()) {
         r.has_solution = true;
-        r.objective = bc.objective();
-        r.chosen = chosen_nodes(bc.solution(), c);
+        r.objective = s.objective_value();
+        r.chosen = chosen_nodes(s, c);
     }
     return r;
 }
 
-/// Start values of the covering part for the chosen nodes.
-inline void start_network(std::vector<double>& start, const network_problem& np, const network_columns& c,
+/// Values of the covering part for the chosen nodes, written into a point
+/// over the model's columns (a MIP start or a heuristic's proposal); the
+/// other values are left as they are.
+inline void start_network(std::vector<double>& start, const network_problem& np, const network_vars& c,
                           const std::vector<int>& chosen) {
+    auto at = [&](var v) -> double& { return start[static_cast<std::size_t>(v.index())]; };
     std::vector<char> on(np.nodes, 0);
-    for (int v : chosen) on[v] = 1, start[c.x[v]] = 1.0;
+    for (int v : chosen) on[v] = 1, at(c.x[v]) = 1.0;
     std::vector<int> degree(np.nodes, 0);
     for (std::size_t e = 0; e < c.z.size(); ++e)
         if (on[np.registration[e].first] && on[np.registration[e].second]) {
-            start[c.z[e]] = 1.0;
+            at(c.z[e]) = 1.0;
             ++degree[np.registration[e].first];
             ++degree[np.registration[e].second];
         }
-    for (std::size_t v = 0; v < c.d.size(); ++v) start[c.d[v]] = degree[v] >= 2 ? 1.0 : 0.0;
-    if (c.w_begin < 0 || chosen.empty()) return;
+    for (std::size_t v = 0; v < c.d.size(); ++v) at(c.d[v]) = degree[v] >= 2 ? 1.0 : 0.0;
+    if (c.w.empty() || chosen.empty()) return;
     // Flow: a spanning tree of the chosen network towards the sink chosen[0].
     const int m = np.nodes;
-    start[c.w_begin + chosen[0]] = 1.0;
+    at(c.w[chosen[0]]) = 1.0;
     std::vector<std::vector<std::pair<int, int>>> adj(m); // (neighbour, edge index)
     for (std::size_t e = 0; e < np.registration.size(); ++e) {
         const auto [a, b] = np.registration[e];
@@ -260,14 +261,13 @@ inline void start_network(std::vector<double>& start, const network_problem& np,
         for (auto [w, e] : adj[order[h]])
             if (parent[w] == -2) parent[w] = order[h], parent_edge[w] = e, order.push_back(w);
     std::vector<double> subtree(m, 0.0);
-    const int f0 = c.f_begin;
     for (auto it = order.rbegin(); it != order.rend(); ++it) {
         const int v = *it;
         subtree[v] += 1.0;
         if (parent[v] < 0) continue;
         const int e = parent_edge[v];
         const bool forward = np.registration[e].first == v; // flow v -> parent
-        start[f0 + 2 * e + (forward ? 0 : 1)] = subtree[v];
+        at(c.f[2 * e + (forward ? 0 : 1)]) = subtree[v];
         subtree[parent[v]] += subtree[v];
     }
 }
@@ -279,12 +279,12 @@ struct level_options {
     unsigned seed = 0;
 };
 
-inline mip::mip_options mip_options_for(const level_options& o) {
-    mip::mip_options mo;
-    mo.lim = o.lim;
-    mo.log = o.log;
-    if (o.seed) mo.seed = o.seed;
-    return mo;
+inline solve_options solve_options_for(const level_options& o) {
+    solve_options so;
+    so.mip.lim = o.lim;
+    so.mip.log = o.log;
+    if (o.seed) so.mip.seed = o.seed;
+    return so;
 }
 
 } // namespace scanplan::scan::detail

@@ -12,6 +12,7 @@
 #include "greedy_cover.hpp"
 #include "network_model.hpp"
 #include "plan_assembly.hpp"
+#include "plan_status.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -74,7 +75,7 @@ inline level_result fewest_standpoints(const geometry::scene_geometry& g, const 
         opt.log(log_level::info, "redundancy " + std::to_string(opt.redundancy) + ": at least " +
                                      std::to_string(np.min_chosen) + " free standpoints (redundancy 1's bound)");
     }
-    mip::heuristic h;
+    bool greedy_heuristic = false;
     std::vector<int> dominator; // of each dropped candidate (redundancy 1, default formulation)
     if (!np.paper && np.redundancy == 1) {
         np.banned = dominated_candidates(np.nodes, np.rows, np.registration, g.fixed, &dominator);
@@ -86,7 +87,7 @@ inline level_result fewest_standpoints(const geometry::scene_geometry& g, const 
         long dropped = std::count(np.banned.begin(), np.banned.end(), 1);
         opt.log(log_level::info, "presolve: " + std::to_string(dropped) + " of " + std::to_string(np.nodes) +
                                      " candidates dominated, " + std::to_string(np.rows.size()) + " coverage rows");
-        h = greedy_cover_heuristic(np, np.nodes);
+        greedy_heuristic = true;
     }
     // A start through dropped candidates: each replaced by the kept one that dominates it, which
     // keeps every row covered and the network connected (dominance.hpp), with no more standpoints.
@@ -100,7 +101,7 @@ inline level_result fewest_standpoints(const geometry::scene_geometry& g, const 
         s = np.redundancy >= 2 ? greedy_redundant_cover(np, ones) : greedy_cover(np, ones);
     }
     level_options lo{rest, opt.log, opt.seed};
-    level_result r = solve_cover_level(np, s, lo, std::move(h));
+    level_result r = solve_cover_level(np, s, lo, greedy_heuristic);
     r.nodes += bound_nodes;
     return r;
 }
@@ -135,7 +136,6 @@ inline plan fewest_then_shortest_tour(const geometry::scene_geometry& g, const p
         return out;
     }
     const std::vector<int>& chosen = l1.chosen;
-    out.gap = l1.gap;
 
     // Level 2: exact tour over the chosen standpoints (a dummy city at distance 0 opens it).
     const int k = static_cast<int>(chosen.size());
@@ -168,10 +168,9 @@ inline plan fewest_then_shortest_tour(const geometry::scene_geometry& g, const p
     }
     for (int& c : order) c = chosen[c];
     set_route(out, g, std::move(order));
-    out.bound_tour_length = r.bound;
-    out.status = (l1.status == termination::optimal && r.status == termination::optimal) ? termination::optimal
-                 : is_limit(l1.status) ? l1.status : r.status;
-    out.optimal = out.status == termination::optimal;
+    // The count bound is level 1's over the free standpoints, plus the fixed ones; the tour
+    // bound holds for these standpoints.
+    compose_status(out, {{l1.status, l1.bound + static_cast<double>(g.fixed.size())}, {r.status, r.bound}});
     out.time_s = clock.elapsed_s();
     return out;
 }

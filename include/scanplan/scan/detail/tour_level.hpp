@@ -3,7 +3,8 @@
 #pragma once
 
 #include "../../graph/rooted_subtour_separator.hpp"
-#include "../../mip/branch_and_cut.hpp"
+#include "../../model/model.hpp"
+#include "../../model/solve.hpp"
 #include "network_model.hpp"
 
 #include <algorithm>
@@ -84,61 +85,49 @@ inline std::vector<double> cycle_edge_values(const std::vector<tour_edge>& edges
     return y;
 }
 
-/// The tour level as an lp_problem, with where everything lives.
+/// The tour level as a model, with where everything lives.
 struct tour_model {
-    lp::lp_problem problem;
-    network_columns network;
+    model m{"tour_level"};
+    network_vars network;
     std::vector<int> tour_id;                 ///< per node (and the depot at index nodes): tour node id or -1
-    std::vector<int> tour_col;                ///< per tour node: its x (or depot) column
-    std::vector<int> y;                       ///< per tour edge: its column
+    std::vector<var> tour_var;                ///< per tour node: its x (or the depot's) variable
+    std::vector<var> y;                       ///< per tour edge: times the tour uses it
     std::vector<std::pair<int, int>> local_edges; ///< per tour edge: its tour-node ends
 };
 
-/// Builds the tour level: the covering part with zero costs, the count row
-/// (max_chosen), the depot column, the y columns with the edge costs and
-/// the degree rows y(delta(v)) = 2 x_v. The subtour family is not in it
-/// (solve_tour_level separates it; exporters add a compact equivalent).
+/// Builds the tour level: the covering part (add_network), the count row
+/// x(free) <= max_chosen, the depot variable, the y variables and the degree
+/// rows y(delta(v)) = 2 x_v; the objective is the tour's length. The subtour
+/// family is not in it (solve_tour_level separates it; exporters add a
+/// compact equivalent).
 inline tour_model build_tour_level(const network_problem& np, const tour_problem& tp) {
     tour_model tm;
-    lp::problem_builder build(tm.problem);
-    const network_columns c = add_network(build, np, 0.0);
+    model& md = tm.m;
+    const network_vars& c = tm.network = add_network(md, np);
     const int m = np.nodes;
-    if (tp.max_chosen >= 0) {
-        const int i = build.add_row(-lp::inf, static_cast<double>(tp.max_chosen));
-        for (int v = 0; v < m; ++v)
-            if (np.fixed.empty() || !np.fixed[v]) build.add(i, c.x[v], 1.0);
-    }
+    if (tp.max_chosen >= 0) md.add_constraint(chosen_free_nodes(np, c), -inf, static_cast<double>(tp.max_chosen));
     // Tour nodes: the nodes with a degree row, then the depot.
-    std::vector<int>& tour_id = tm.tour_id;
-    std::vector<int>& tour_col = tm.tour_col;
-    tour_id.assign(m + 1, -1);
+    tm.tour_id.assign(m + 1, -1);
     for (int v = 0; v < m; ++v)
-        if (tp.in_tour[v]) tour_id[v] = static_cast<int>(tour_col.size()), tour_col.push_back(c.x[v]);
+        if (tp.in_tour[v]) tm.tour_id[v] = static_cast<int>(tm.tour_var.size()), tm.tour_var.push_back(c.x[v]);
     if (tp.depot) {
-        tour_id[m] = static_cast<int>(tour_col.size());
-        tour_col.push_back(build.add_col(0.0, 1.0, 1.0, "depot", lp::var_kind::integer));
+        tm.tour_id[m] = static_cast<int>(tm.tour_var.size());
+        tm.tour_var.push_back(md.add_integer(1.0, 1.0, "depot"));
     }
-    const int k = static_cast<int>(tour_col.size());
-    std::vector<int>& y = tm.y;
-    y.resize(tp.edges.size());
-    std::vector<std::pair<int, int>>& local_edges = tm.local_edges;
-    for (std::size_t e = 0; e < tp.edges.size(); ++e) {
-        const auto& te = tp.edges[e];
-        y[e] = build.add_col(te.cost, te.lower, te.upper, {}, lp::var_kind::integer);
-        local_edges.emplace_back(tour_id[te.a], tour_id[te.b]);
+    const int k = static_cast<int>(tm.tour_var.size());
+    std::vector<linear_expr> degree(k);
+    for (int v = 0; v < k; ++v) degree[v] = -2.0 * tm.tour_var[v];
+    linear_expr_builder length;
+    for (const tour_edge& te : tp.edges) {
+        const var y = md.add_integer(te.lower, te.upper);
+        tm.y.push_back(y);
+        tm.local_edges.emplace_back(tm.tour_id[te.a], tm.tour_id[te.b]);
+        degree[tm.local_edges.back().first] += y;
+        degree[tm.local_edges.back().second] += y;
+        length.add(y, te.cost);
     }
-    std::vector<int> degree(k);
-    for (int v = 0; v < k; ++v) {
-        degree[v] = build.add_row(0.0, 0.0);
-        build.add(degree[v], tour_col[v], -2.0);
-    }
-    for (std::size_t e = 0; e < tp.edges.size(); ++e) {
-        build.add(degree[local_edges[e].first], y[e], 1.0);
-        build.add(degree[local_edges[e].second], y[e], 1.0);
-    }
-    build.finish();
-
-    tm.network = c;
+    for (int v = 0; v < k; ++v) md.add_constraint(std::move(degree[v]), 0.0, 0.0);
+    md.set_objective(std::move(length).finish());
     return tm;
 }
 
@@ -156,15 +145,15 @@ inline level_result solve_tour_level(const network_problem& np, const tour_probl
         return stopped;
     }
     tour_model tm = build_tour_level(np, tp);
-    const lp::lp_problem& p = tm.problem;
-    const network_columns& c = tm.network;
-    const std::vector<int>&tour_id = tm.tour_id, &tour_col = tm.tour_col, &y = tm.y;
+    const network_vars& c = tm.network;
+    const std::vector<int>& tour_id = tm.tour_id;
     const std::vector<std::pair<int, int>>& local_edges = tm.local_edges;
+    const std::vector<int> tour_col = columns_of(tm.tour_var), y = columns_of(tm.y);
     const int m = np.nodes;
     const int k = static_cast<int>(tour_col.size());
-    mip::branch_and_cut<> bc(p, mip_options_for(o));
+    solve_options so = solve_options_for(o);
     network_separators seps(np, c);
-    seps.attach(bc);
+    seps.attach(so);
     graph::connectivity_separator tour(k, local_edges, tour_col, y, 2);
     lazy_only<graph::connectivity_separator> lazy_tour(tour);
     // Root sets for the rooted cuts: the depot, fixed tour nodes, the smallest coverage rows.
@@ -195,13 +184,13 @@ inline level_result solve_tour_level(const network_problem& np, const tour_probl
         rooted.set_rows(std::move(tour_rows));
     }
     if (np.paper) {
-        bc.add_separator(lazy_tour);
+        so.add_separator(lazy_tour);
     } else {
-        bc.add_separator(tour);
-        bc.add_separator(rooted);
+        so.add_separator(tour);
+        so.add_separator(rooted);
     }
     if (!start_cycle.empty()) {
-        std::vector<double> s(p.cost.size(), 0.0);
+        std::vector<double> s(static_cast<std::size_t>(tm.m.num_vars()), 0.0);
         std::vector<int> chosen;
         for (int v : start_cycle)
             if (v < m) chosen.push_back(v);
@@ -213,11 +202,12 @@ inline level_result solve_tour_level(const network_problem& np, const tour_probl
         if (tp.depot) s[tour_col[tour_id[m]]] = 1.0;
         const std::vector<double> ye = cycle_edge_values(tp.edges, start_cycle);
         for (std::size_t e = 0; e < ye.size(); ++e) s[y[e]] = ye[e];
-        bc.add_start(s);
+        tm.m.set_start(s);
     }
-    level_result r = solve_level(bc, c);
+    const solution sol = solve(tm.m, so);
+    level_result r = level_result_of(sol, c);
     if (r.has_solution) {
-        const auto& x = bc.solution();
+        const std::span<const double> x = sol.values();
         std::vector<double> ye(tp.edges.size());
         for (std::size_t e = 0; e < tp.edges.size(); ++e) ye[e] = x[y[e]];
         int first = -1;

@@ -3,7 +3,7 @@
 #pragma once
 
 #include "../../core/error.hpp"
-#include "text_source.hpp"
+#include "../../io/detail/text_source.hpp"
 
 #include <cstdint>
 #include <string>

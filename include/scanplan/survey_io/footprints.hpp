@@ -2,10 +2,10 @@
 // them: repaired, merged obstacles in a boundary box grown by a margin.
 #pragma once
 
-#include "detail/atomic_file.hpp"
+#include "../io/detail/atomic_file.hpp"
 #include "detail/local_projection.hpp"
 #include "detail/ring_repair.hpp"
-#include "detail/text_source.hpp"
+#include "../io/detail/text_source.hpp"
 #include "geojson_footprints.hpp"
 #include "osm_footprints.hpp"
 #include "scene.hpp"

@@ -8,6 +8,7 @@
 #include <scanplan/core/error.hpp>
 #include <scanplan/geometry/scene_description.hpp>
 #include <scanplan/geometry/scene_region.hpp>
+#include <scanplan/scan/plan_options.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -46,6 +47,9 @@ struct scene {
     std::string file;
     std::string name;
     geometry::scene_description description; ///< in the local metric frame
+    /// The planning parameters of the file (parameters.redundancy, parameters.tour);
+    /// every other member at its default.
+    scan::plan_options planning;
     coordinate_frame frame;
     nlohmann::json parameters_json;           ///< the file's "parameters" member (or null)
     std::vector<std::string> warnings;        ///< repairs and ignored members
@@ -182,7 +186,7 @@ public:
         // Parameters.
         if (j.contains("parameters")) {
             s.parameters_json = j["parameters"];
-            read_parameters(j["parameters"], s.description.parameters, s.warnings);
+            read_parameters(j["parameters"], s.description.parameters, s.planning, s.warnings);
         }
 
         int boundaries = 0;
@@ -326,7 +330,8 @@ private:
         return out;
     }
 
-    void read_parameters(const nlohmann::json& p, geometry::scene_parameters& par, std::vector<std::string>& warnings) const {
+    void read_parameters(const nlohmann::json& p, geometry::scene_parameters& par, scan::plan_options& planning,
+                         std::vector<std::string>& warnings) const {
         if (!p.is_object()) fail("scene.bad_parameter", "member 'parameters' must be an object");
         auto num = [&](const char* key, double& v) {
             if (!p.contains(key)) return;
@@ -343,11 +348,15 @@ private:
         num("coverage_tolerance", par.coverage_tolerance);
         if (p.contains("redundancy")) {
             if (!p["redundancy"].is_number_integer()) fail("scene.bad_parameter", "parameters.redundancy must be an integer");
-            par.redundancy = p["redundancy"].get<int>();
+            planning.redundancy = p["redundancy"].get<int>();
+            if (planning.redundancy < 1) fail("scene.bad_parameter", "parameters: redundancy must be at least 1");
         }
         if (p.contains("tour")) {
             if (!p["tour"].is_string()) fail("scene.bad_parameter", "parameters.tour must be \"closed\" or \"open\"");
-            par.tour = p["tour"].get<std::string>();
+            const std::string tour = p["tour"].get<std::string>();
+            if (tour != "closed" && tour != "open")
+                fail("scene.bad_parameter", "parameters: tour must be \"closed\" or \"open\", got \"" + tour + "\"");
+            planning.closed_tour = tour == "closed";
         }
         if (p.contains("observe_floor")) {
             if (!p["observe_floor"].is_boolean()) fail("scene.bad_parameter", "parameters.observe_floor must be true or false");
@@ -383,6 +392,16 @@ inline scene read_scene(const std::string& path) {
     std::stringstream ss;
     ss << in.rdbuf();
     return parse_scene(ss.str(), path);
+}
+
+/// Every parameter in force, under the spec's JSON names: the geometry's and
+/// the planning ones (redundancy, tour).
+inline nlohmann::json parameters_json(const geometry::scene_parameters& p, const scan::plan_options& planning) {
+    return {{"grid_size", p.grid_size}, {"min_range", p.min_range}, {"max_range", p.max_range},
+            {"max_incidence_deg", p.max_incidence_deg}, {"min_wall_overlap", p.min_wall_overlap},
+            {"min_floor_overlap", p.min_floor_overlap}, {"clearance", p.clearance}, {"redundancy", planning.redundancy},
+            {"tour", planning.closed_tour ? "closed" : "open"}, {"observe_floor", p.observe_floor},
+            {"coverage_tolerance", p.coverage_tolerance}};
 }
 
 } // namespace scanplan::io

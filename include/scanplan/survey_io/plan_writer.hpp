@@ -126,7 +126,7 @@ using geometry::one_component_covers;
 /// feasible values runs over the thresholds the metric declares
 /// (geometry::search_feasible_parameters), with the metric in force.
 template <geometry::registrability_metric Metric>
-infeasibility_diagnosis diagnose_infeasible(const geometry::scene_geometry& g, const Metric& metric) {
+infeasibility_diagnosis diagnose_infeasible(const geometry::scene_geometry& g, const Metric& metric, int redundancy = 1) {
     infeasibility_diagnosis d;
     d.parameters.metric = geometry::metric_name(metric);
     const std::size_t n = g.candidates.size();
@@ -224,7 +224,7 @@ infeasibility_diagnosis diagnose_infeasible(const geometry::scene_geometry& g, c
                             " (and holds every fixed standpoint): the best of ", std::to_string(d.components.size()),
                             " components misses ", metres, " m of wall", floor, "; ", split});
 
-    d.parameters = geometry::search_feasible_parameters(g, metric);
+    d.parameters = geometry::search_feasible_parameters(g, metric, redundancy);
     // feasible_overlaps: the overlap rule's own hint, only when it is the rule in force.
     if (d.parameters.found && d.parameters.metric == "overlap" && d.parameters.suggested.size() == 2) {
         d.has_feasible_overlaps = true;
@@ -235,8 +235,8 @@ infeasibility_diagnosis diagnose_infeasible(const geometry::scene_geometry& g, c
 }
 
 /// Diagnoses an infeasible scene under the spec's overlap rule at the scene's L_min and A_min.
-inline infeasibility_diagnosis diagnose_infeasible(const geometry::scene_geometry& g) {
-    return diagnose_infeasible(g, geometry::overlap_threshold_metric::from(g.parameters));
+inline infeasibility_diagnosis diagnose_infeasible(const geometry::scene_geometry& g, int redundancy = 1) {
+    return diagnose_infeasible(g, geometry::overlap_threshold_metric::from(g.parameters), redundancy);
 }
 
 /// summary.feasible_parameters: the metric, its thresholds in force, the
@@ -354,7 +354,7 @@ inline nlohmann::json plan_summary(const scan::plan& p, const geometry::scene_ge
         s["stages"] = std::move(stages);
     }
     if (infeasible) {
-        const auto d = diagnosis ? *diagnosis : diagnose_infeasible(g);
+        const auto d = diagnosis ? *diagnosis : diagnose_infeasible(g, p.redundancy);
         s["reason"] = p.reason.empty() ? d.reason : p.reason;
         s["feasible_overlaps"] = d.has_feasible_overlaps
                                      ? nlohmann::json{{"min_wall_overlap", d.feasible_min_wall_overlap},

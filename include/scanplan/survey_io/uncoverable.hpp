@@ -1,15 +1,17 @@
-// `--strict` for inspect and plan: wall parts that no candidate observes
-// become an error naming each part (feature, end points, length) instead of a count.
+// The uncoverable-wall diagnosis (`--strict` of inspect and plan): wall parts that no
+// candidate observes, named in the scene's own coordinates, as an error.
 #pragma once
+
+#include "scene.hpp"
 
 #include <scanplan/core/error.hpp>
 #include <scanplan/geometry/scene_geometry.hpp>
-#include <scanplan/io/scene.hpp>
 
+#include <cstddef>
 #include <cstdio>
 #include <string>
 
-namespace scanplan::cli::detail {
+namespace scanplan::io {
 
 /// Throws error "scene.uncoverable" when some observed wall cannot be
 /// covered; the message lists up to `shown` parts in the scene's coordinates.
@@ -47,4 +49,4 @@ inline void require_coverable(const io::scene& scene, const geometry::scene_geom
     throw invalid_argument("scene.uncoverable", message);
 }
 
-} // namespace scanplan::cli::detail
+} // namespace scanplan::io

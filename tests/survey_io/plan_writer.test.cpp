@@ -1,12 +1,12 @@
-// Tests of the plan writers (io/plan_writer.hpp, io/plan_svg.hpp) on a tiny
+// Tests of the plan writers (survey_io/plan_writer.hpp, survey_io/plan_svg.hpp) on a tiny
 // hand-built scene_geometry: every feature role, property and summary key of
 // the spec, infeasible plans, the SVG drawing and the atomic file write.
 #include <doctest/doctest.h>
 
 #include "../support/temp_dir.hpp"
 
-#include <scanplan/io/plan_svg.hpp>
-#include <scanplan/io/plan_writer.hpp>
+#include <scanplan/survey_io/plan_svg.hpp>
+#include <scanplan/survey_io/plan_writer.hpp>
 
 #include <nlohmann/json.hpp>
 

@@ -1,8 +1,8 @@
-// Tests of io/agplib.hpp: the AGPLIB polygons in tests/data/agp (vertex
+// Tests of survey_io/agplib.hpp: the AGPLIB polygons in tests/data/agp (vertex
 // counts, coordinates, orientation, area by hand), holes, and error ids with lines.
 #include <doctest/doctest.h>
 
-#include <scanplan/io/agplib.hpp>
+#include <scanplan/survey_io/agplib.hpp>
 
 #include "../support/known_answers.hpp"
 

@@ -4,7 +4,7 @@
 
 #include "../core/error.hpp"
 #include "../geometry/point.hpp"
-#include "detail/text_source.hpp"
+#include "../io/detail/text_source.hpp"
 
 #include <algorithm>
 #include <cmath>

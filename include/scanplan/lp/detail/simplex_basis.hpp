@@ -1,0 +1,115 @@
+// Basis and factor management of the simplex: B from the basic columns, refactorization
+// (a singular basis repaired with logicals), FTRAN/BTRAN wrappers, primal values and duals.
+#pragma once
+
+#include "basis_factor.hpp"
+#include "simplex_state.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <vector>
+
+namespace scanplan::lp::detail {
+
+/// Thrown inside simplex_solver::solve() when a basis cannot be repaired.
+struct singular_basis {};
+
+inline constexpr double factor_accuracy = 1e-6;    ///< residual a fresh factorization must meet
+inline constexpr double singular_threshold = 1e-9; ///< rank threshold of the basis repair
+
+/// The basis matrix B: column k is the column of head[k].
+inline basis_factor::sparse basis_matrix(const simplex_state& st) {
+    std::vector<Eigen::Triplet<double>> t;
+    for (int k = 0; k < st.m; ++k) {
+        const int j = st.head[k];
+        if (j >= st.n)
+            t.emplace_back(j - st.n, k, -1.0);
+        else
+            for (auto [i, a] : st.col[j]) t.emplace_back(i, k, a);
+    }
+    basis_factor::sparse b(st.m, st.m);
+    b.setFromTriplets(t.begin(), t.end());
+    b.makeCompressed();
+    return b;
+}
+
+/// A fresh factorization of B; a singular B keeps a maximal independent set
+/// of its columns and gets logicals for the rest. Throws singular_basis when
+/// even that fails.
+inline void refactor(simplex_state& st) {
+    ++st.stats.factorizations;
+    auto b = basis_matrix(st);
+    if (!st.factor.factorize(b, factor_accuracy)) {
+        // Singular basis: keep a maximal independent set, fill with logicals.
+        ++st.stats.basis_repairs;
+        auto [keep, rows] = basis_factor::independent_columns(b, singular_threshold);
+        std::vector<char> kept(st.m, 0);
+        for (int k : keep) kept[k] = 1;
+        std::size_t next = 0;
+        for (int k = 0; k < st.m; ++k) {
+            if (kept[k]) continue;
+            const int out = st.head[k];
+            st.stat[out] = basis_status::at_lower;
+            st.place_nonbasic(out, std::abs(st.x[out] - st.lo[out]) <= std::abs(st.x[out] - st.up[out])
+                                       ? basis_status::at_lower
+                                       : basis_status::at_upper);
+            const int in = st.n + rows[next++];
+            st.head[k] = in;
+            st.stat[in] = basis_status::basic;
+        }
+        std::fill(st.dse.begin(), st.dse.end(), 1.0);
+        b = basis_matrix(st);
+        if (!st.factor.factorize(b, factor_accuracy)) throw singular_basis{};
+    }
+    st.need_refactor = false;
+}
+
+/// Refactorizes unless the factor is valid for the current basis size and no change asked for one.
+inline void ensure_factor(simplex_state& st) {
+    if (st.need_refactor || !st.factor.valid() || st.factor.size() != st.m) refactor(st);
+}
+
+/// alpha = B^{-1} a_q (FTRAN of the column of variable q).
+inline vec ftran_column(const simplex_state& st, int q) {
+    vec alpha = st.column(q);
+    st.factor.ftran(alpha);
+    return alpha;
+}
+
+/// rho = e_r^T B^{-1} (BTRAN of a unit vector): row r of B^{-1}.
+inline vec btran_unit(const simplex_state& st, int r) {
+    vec rho = vec::Zero(st.m);
+    rho[r] = 1.0;
+    st.factor.btran(rho);
+    return rho;
+}
+
+/// Basic values from the nonbasic ones: x_B = B^{-1} (-N x_N).
+inline void compute_primal(simplex_state& st) {
+    vec rhs = vec::Zero(st.m);
+    for (int j = 0; j < st.n + st.m; ++j)
+        if (st.stat[j] != basis_status::basic && st.x[j] != 0.0) st.add_column_to(j, -st.x[j], rhs);
+    st.factor.ftran(rhs);
+    for (int i = 0; i < st.m; ++i) st.x[st.head[i]] = rhs[i];
+}
+
+/// Duals y = B^{-T} c_B and reduced costs d = c - [A -I]^T y (0 on basics) for costs `c`.
+inline void compute_duals(simplex_state& st, const std::vector<double>& c) {
+    vec cb(st.m);
+    for (int i = 0; i < st.m; ++i) cb[i] = c[st.head[i]];
+    st.factor.btran(cb);
+    st.y = cb;
+    for (int j = 0; j < st.n + st.m; ++j)
+        st.d[j] = st.stat[j] == basis_status::basic ? 0.0 : c[j] - st.dot_column(j, st.y);
+}
+
+/// The basis change at position r: q enters (alpha = B^{-1} a_q), the old
+/// basic variable has already been given its nonbasic status and value.
+inline void replace_basic(simplex_state& st, int r, int q, const vec& alpha) {
+    st.head[r] = q;
+    st.stat[q] = basis_status::basic;
+    st.factor.update(r, alpha, st.opt.tol.zero);
+}
+
+} // namespace scanplan::lp::detail
