@@ -219,6 +219,20 @@ public:
     }
     void set_name(constraint c, std::string name) { rows_[row_of(c, "model::set_name")].name = std::move(name); }
 
+    /// Adds coef * v to c's expression: a variable's entry in an existing
+    /// constraint, as column generation adds a new variable to old rows.
+    /// O(1) amortized when v is the model's newest variable (or has the
+    /// largest index in the expression), otherwise O(size of the expression).
+    /// Throws model.foreign_var / model.foreign_constraint for a handle of
+    /// another model, model.nonfinite for a non-finite coef.
+    void add_term(constraint c, var v, double coef) {
+        row& r = rows_[row_of(c, "model::add_term")];
+        col(v, "model::add_term");
+        check_coef(coef, "model::add_term");
+        r.expr.add_term(v, coef);
+    }
+
+
     // --- objectives ------------------------------------------------------------------
 
     /// Makes e the only objective (priority 0, no tolerances).
@@ -241,6 +255,19 @@ public:
         return objectives_.size() - 1;
     }
     void clear_objectives() noexcept { objectives_.clear(); }
+    /// Adds coef * v to the objective at `position` (the order of objectives()),
+    /// e.g. a new variable's cost. O(1) amortized for the newest variable, as
+    /// add_term. Throws model.invalid_objective for a position out of range,
+    /// model.foreign_var, model.nonfinite as add_term.
+    void add_objective_term(std::size_t position, var v, double coef) {
+        if (position >= objectives_.size())
+            throw invalid_argument("model.invalid_objective", "model::add_objective_term: no objective " +
+                                                                  std::to_string(position) + " (the model has " +
+                                                                  std::to_string(objectives_.size()) + ")");
+        col(v, "model::add_objective_term");
+        check_coef(coef, "model::add_objective_term");
+        objectives_[position].expr.add_term(v, coef);
+    }
 
     std::size_t num_objectives() const noexcept { return objectives_.size(); }
     /// The objectives in order of addition.
@@ -358,6 +385,8 @@ public:
     }
 
 private:
+    friend class incremental_lp; // checks handles with the model's own checks
+
     struct row {
         linear_expr expr;
         double lb;
@@ -415,6 +444,11 @@ private:
             if (!std::isfinite(t.coef))
                 throw invalid_argument("model.nonfinite", std::string(where) + ": coefficient of variable " +
                                                               std::to_string(t.v.index()) + " is not finite");
+    }
+
+    static void check_coef(double coef, std::string_view where) {
+        if (!std::isfinite(coef))
+            throw invalid_argument("model.nonfinite", std::string(where) + ": coefficient is not finite");
     }
 
     static void check_bounds(double lb, double ub, std::string_view where) {
