@@ -5,17 +5,25 @@
 #include "../core/limits.hpp"
 #include "../core/log.hpp"
 #include "../core/status.hpp"
-#include "../lp/lp_problem.hpp"
-#include "../lp/simplex.hpp"
-#include "../mip/branch_and_cut.hpp"
+#include "../mip/options.hpp"
+#include "../mip/separator.hpp"
+#include "../model/constraint.hpp"
+#include "../model/incremental_lp.hpp"
+#include "../model/linear_expr.hpp"
+#include "../model/model.hpp"
+#include "../model/solution.hpp"
+#include "../model/solve.hpp"
+#include "../model/var.hpp"
 #include "blossom_separator.hpp"
 #include "subtour_separator.hpp"
 #include "tour_heuristics.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <set>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -47,14 +55,17 @@ struct tsp_result {
 namespace detail {
 
 /// Reduced costs of edges against the root LP duals: c_e - y_u - y_v minus
-/// the dual of every subtour cut x(delta(S_k)) >= 2 (row n + k) that e crosses.
+/// the dual of every subtour cut x(delta(S_k)) >= 2 that e crosses.
 struct edge_pricer {
-    int n;
-    std::vector<double> y;
+    std::vector<double> y;     ///< y[v]: dual of v's degree constraint
+    std::vector<double> ycut;  ///< ycut[k]: dual of the cut of S_k
     std::vector<std::vector<char>> in; ///< in[k][v]: v is in S_k
 
-    edge_pricer(int num_cities, std::vector<double> duals, const std::vector<std::vector<int>>& sets)
-        : n(num_cities), y(std::move(duals)), in(sets.size(), std::vector<char>(num_cities, 0)) {
+    edge_pricer(const incremental_lp& lp, const std::vector<constraint>& degree,
+                const std::vector<constraint>& cut_rows, const std::vector<std::vector<int>>& sets)
+        : y(degree.size()), ycut(cut_rows.size()), in(sets.size(), std::vector<char>(degree.size(), 0)) {
+        for (std::size_t v = 0; v < degree.size(); ++v) y[v] = lp.dual(degree[v]);
+        for (std::size_t k = 0; k < cut_rows.size(); ++k) ycut[k] = lp.dual(cut_rows[k]);
         for (std::size_t k = 0; k < sets.size(); ++k)
             for (int v : sets[k]) in[k][v] = 1;
     }
@@ -62,15 +73,42 @@ struct edge_pricer {
     double reduced_cost(double cost, int u, int v) const {
         double rc = cost - y[u] - y[v];
         for (std::size_t k = 0; k < in.size(); ++k)
-            if (crosses(k, u, v)) rc -= y[n + k];
+            if (crosses(k, u, v)) rc -= ycut[k];
         return rc;
     }
 };
+
+/// x(delta(S)) >= 2 over the edges of `core` (edge k is x[k]).
+inline bounded_expr subtour_row(int n, const std::vector<std::pair<int, int>>& core, const std::vector<var>& x,
+                                std::span<const int> S) {
+    std::vector<char> in(static_cast<std::size_t>(n), 0);
+    for (int v : S) in[v] = 1;
+    linear_expr e; // edges in creation order: every term is appended, O(1)
+    for (std::size_t k = 0; k < core.size(); ++k)
+        if (in[core[k].first] != in[core[k].second]) e.add_term(x[k], 1.0);
+    return std::move(e) >= 2.0;
+}
+
+/// The column of edge 0: the graph separators read edge k at column offset + k,
+/// and x[k] is column x[0] + k (the model holds only the edge variables, made
+/// in core order).
+inline int column_offset(const std::vector<var>& x) { return x.front().index(); }
 
 } // namespace detail
 
 /// Exact TSP over n cities with symmetric distances d(i, j) (integral
 /// distances make the pruning one unit stronger; any non-negative costs work).
+///
+/// A model over binary x_e, one per edge of a sparse core (each city's
+/// nearest neighbours and the heuristic tour), with x(delta(v)) = 2. Its LP
+/// relaxation is solved live (incremental_lp): subtour cuts are added as
+/// constraints and edges outside the core with a negative reduced cost as
+/// variables (with their entries in the degree and cut rows), re-solved warm,
+/// until neither is found. The model, cuts included, is then solved by
+/// branch-and-cut (scanplan::solve with the subtour and blossom separators,
+/// the heuristic tour as MIP start). A core optimum is optimal when no edge
+/// left out has root bound + reduced cost below the tour (one unit below for
+/// integral costs); otherwise those edges join the core and it starts over.
 template <class Distance>
 tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
     const stopwatch clock;
@@ -114,26 +152,37 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
         if (d(u, v) != std::round(d(u, v))) integral_costs = false;
 
     for (int outer = 0;; ++outer) {
-        // --- root LP with subtour cuts and pricing -------------------------------
-        lp::lp_problem p;
-        for (int i = 0; i < n; ++i) {
-            p.row_lower.push_back(2.0);
-            p.row_upper.push_back(2.0);
-            p.row_names.push_back(std::string("deg").append(std::to_string(i)));
+        // --- the model: x_e per core edge, degree constraints -------------------------
+        model m("tsp");
+        m.reserve(core.size(), static_cast<std::size_t>(n));
+        std::vector<var> x;                          // x[k]: edge core[k]
+        std::map<std::pair<int, int>, var> edge_var; // edge -> its variable
+        x.reserve(core.size());
+        linear_expr length;
+        std::vector<linear_expr> incident(static_cast<std::size_t>(n));
+        for (auto [u, v] : core) {
+            const var xe = m.add_binary();
+            x.push_back(xe);
+            edge_var.emplace(std::make_pair(u, v), xe);
+            length.add_term(xe, d(u, v));
+            incident[u].add_term(xe, 1.0);
+            incident[v].add_term(xe, 1.0);
         }
-        auto add_edge_column = [&](lp::lp_problem& q, int u, int v) {
-            const int rows[] = {u, v};
-            const double ones[] = {1.0, 1.0};
-            q.add_column(d(u, v), 0.0, 1.0, rows, ones, {}, lp::var_kind::integer);
-        };
-        for (auto [u, v] : core) add_edge_column(p, u, v);
-        std::vector<std::vector<int>> sets; // S of every subtour cut row, row n + k
-        lp::simplex_solver lp(p);
+        m.set_objective(std::move(length));
+        std::vector<constraint> degree;
+        degree.reserve(static_cast<std::size_t>(n));
+        for (int i = 0; i < n; ++i)
+            degree.push_back(m.add_constraint(std::move(incident[i]) == 2.0, "deg" + std::to_string(i)));
+
+        // --- root LP with subtour cuts and pricing, re-solved warm -------------------
+        incremental_lp lp(m);
+        lp.options().lim.time = opt.lim.time;
+        std::vector<std::vector<int>> sets; // S of every subtour cut
+        std::vector<constraint> cut_rows;   // cut_rows[k]: x(delta(sets[k])) >= 2
         double root = 0.0;
         for (;;) {
             // cut loop
             for (;;) {
-                lp.options().lim.time = opt.lim.time;
                 const termination t = lp.solve();
                 if (t != termination::optimal) {
                     res.status = is_limit(t) ? t : termination::numerical_error;
@@ -142,87 +191,67 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
                     res.seconds = clock.elapsed_s();
                     return res;
                 }
-                subtour_separator sep(n, core);
+                subtour_separator sep(n, core, detail::column_offset(x));
                 mip::cut_sink sink;
-                const std::vector<double> x = lp.primal();
-                mip::separation_point pt{x, false, 0};
-                sep.separate(pt, sink);
+                sep.separate(mip::separation_point{lp.values(), false, 0}, sink);
                 if (sink.empty()) break;
-                // One row per distinct node set (S and its complement give the same row).
+                // One constraint per distinct node set (S and its complement give the same row).
                 for (const std::vector<int>& S : sep.cut_sets()) {
-                    const mip::cut c = sep.cut_for(S);
-                    lp.add_row(c.lower, c.upper, c.index, c.value);
+                    cut_rows.push_back(lp.add_constraint(detail::subtour_row(n, core, x, S)));
                     sets.push_back(S);
                 }
             }
-            root = lp.objective();
+            root = lp.objective_value();
             // pricing: edges outside the core with a negative reduced cost
-            const detail::edge_pricer pricer(n, lp.row_duals(), sets);
+            const detail::edge_pricer pricer(lp, degree, cut_rows, sets);
             std::vector<std::pair<double, std::pair<int, int>>> negative;
             for (int u = 0; u < n; ++u)
                 for (int v = u + 1; v < n; ++v) {
-                    if (core_set.count({u, v})) continue;
+                    if (edge_var.count({u, v})) continue;
                     const double rc = pricer.reduced_cost(d(u, v), u, v);
                     if (rc < -1e-9 * std::max(1.0, std::abs(d(u, v)))) negative.push_back({rc, {u, v}});
                 }
             if (negative.empty()) break;
             std::sort(negative.begin(), negative.end());
             if (static_cast<int>(negative.size()) > opt.price_batch) negative.resize(opt.price_batch);
+            std::vector<column_entry> column;
             for (auto& [rc, e] : negative) {
                 auto [u, v] = e;
-                std::vector<int> rows = {u, v};
-                std::vector<double> vals = {1.0, 1.0};
+                column.assign({{degree[u], 1.0}, {degree[v], 1.0}});
                 for (std::size_t k = 0; k < sets.size(); ++k)
-                    if (pricer.crosses(k, u, v)) {
-                        rows.push_back(n + static_cast<int>(k));
-                        vals.push_back(1.0);
-                    }
-                lp.add_column(d(u, v), 0.0, 1.0, rows, vals);
+                    if (pricer.crosses(k, u, v)) column.push_back({cut_rows[k], 1.0});
+                const var xe = lp.add_var(0.0, 1.0, var_type::binary, d(u, v), column);
+                x.push_back(xe);
+                edge_var.emplace(e, xe);
                 core.push_back(e);
-                core_set.insert(e);
                 ++res.priced_edges;
             }
         }
         res.root_bound = root;
         res.cuts = static_cast<int>(sets.size());
         // Reduced costs of the edges left out, for the optimality check below.
-        const detail::edge_pricer pricer(n, lp.row_duals(), sets);
+        const detail::edge_pricer pricer(lp, degree, cut_rows, sets);
 
-        // --- branch-and-cut on the core -------------------------------------------
-        lp::lp_problem q;
-        q.row_lower.assign(n, 2.0);
-        q.row_upper.assign(n, 2.0);
-        for (auto [u, v] : core) add_edge_column(q, u, v);
-        subtour_separator sep(n, core);
-        for (const auto& s : sets) {
-            const mip::cut c = sep.cut_for(s);
-            q.add_row(c.lower, c.upper, c.index, c.value);
-        }
+        // --- branch-and-cut on the core (the model holds the root's cuts) ------------
         mip::mip_options mo = opt.mip;
         mo.lim = opt.lim;
         mo.log = opt.log;
         mo.gomory_cuts = false; // subtour cuts carry the bound; Gomory rows on 0/1 tours add little
-        mip::branch_and_cut<> bc(q, mo);
-        bc.add_separator(sep);
-        blossom_separator blossoms(n, core);
-        if (opt.blossoms) bc.add_separator(blossoms);
-        // MIP start: the heuristic tour (all its edges are in the core).
-        {
-            std::vector<double> start(core.size(), 0.0);
-            std::set<std::pair<int, int>> tour_edges;
-            for (int k = 0; k < n; ++k) tour_edges.insert(key(best_tour[k], best_tour[(k + 1) % n]));
-            for (std::size_t e = 0; e < core.size(); ++e)
-                if (tour_edges.count(key(core[e].first, core[e].second))) start[e] = 1.0;
-            bc.add_start(start);
-        }
-        const termination t = bc.solve();
-        res.nodes += bc.statistics().nodes;
-        if (bc.has_solution()) {
+        solve_options so(mo);
+        subtour_separator sep(n, core, detail::column_offset(x));
+        so.add_separator(sep);
+        blossom_separator blossoms(n, core, detail::column_offset(x));
+        if (opt.blossoms) so.add_separator(blossoms);
+        // MIP start: the heuristic tour (all its edges are in the core); the other edges start at 0.
+        for (int k = 0; k < n; ++k) m.set_start(edge_var.at(key(best_tour[k], best_tour[(k + 1) % n])), 1.0);
+        const solution s = solve(m, so);
+        const termination t = s.status();
+        res.nodes += s.nodes();
+        if (s.has_values()) {
             // Walk the chosen edges into a city order.
             std::vector<std::vector<int>> adj(n);
-            const auto& x = bc.solution();
             for (std::size_t e = 0; e < core.size(); ++e)
-                if (x[e] > 0.5) {
+                if (s.value(x[e]) > 0.5) {
                     adj[core[e].first].push_back(core[e].second);
                     adj[core[e].second].push_back(core[e].first);
                 }
@@ -245,7 +274,7 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
         res.core_edges = static_cast<int>(core.size());
         if (t != termination::optimal) {
             res.status = t;
-            res.bound = bc.bound();
+            res.bound = s.bound();
             res.seconds = clock.elapsed_s();
             return res;
         }
@@ -255,7 +284,7 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
         std::vector<std::pair<int, int>> needed;
         for (int u = 0; u < n; ++u)
             for (int v = u + 1; v < n; ++v) {
-                if (core_set.count({u, v})) continue;
+                if (edge_var.count({u, v})) continue;
                 if (root + pricer.reduced_cost(d(u, v), u, v) <= target) needed.push_back({u, v});
             }
         if (needed.empty()) {
@@ -266,10 +295,7 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
         }
         opt.log(log_level::info, "tsp: " + std::to_string(needed.size()) +
                                      " edges outside the core could improve the tour; adding them and resolving");
-        for (auto e : needed) {
-            core.push_back(e);
-            core_set.insert(e);
-        }
+        for (auto e : needed) core.push_back(e);
         if (integral_costs)
             for (auto [u, v] : needed)
                 if (d(u, v) != std::round(d(u, v))) integral_costs = false;
