@@ -9,6 +9,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <random>
+#include <vector>
 
 using namespace scanplan;
 
@@ -65,4 +68,48 @@ TEST_CASE("2-opt removes a crossing and Or-opt moves a stray city") {
     std::vector<int> t2 = {0, 1, 5, 2, 3, 4};
     CHECK(graph::tour_length(t2, line) == doctest::Approx(1 + 4 + 3 + 1 + 1 + 4));
     CHECK(graph::improve_tour(t2, line) == doctest::Approx(10.0));
+}
+
+TEST_CASE("solve_tsp with a one-neighbour core prices edges in and proves the brute-force optimum") {
+    // Random 9-city instances, integral (rounded) and fractional Euclidean costs. With
+    // core_neighbours = 1 the core is each city's nearest neighbour plus the heuristic
+    // tour, so the root LP must price edges in (new variables in the degree and cut
+    // rows) and the final reduced-cost check must hold against every edge left out.
+    std::mt19937 rng(7);
+    std::uniform_int_distribution<int> coord(0, 100);
+    int priced = 0;
+    for (int seed = 0; seed < 12; ++seed) {
+        CAPTURE(seed);
+        const int n = 9;
+        std::vector<double> px(n), py(n);
+        for (int i = 0; i < n; ++i) px[i] = coord(rng), py[i] = coord(rng);
+        const bool integral = seed % 2 == 0;
+        const auto d = [&](int i, int j) {
+            const double e = std::hypot(px[i] - px[j], py[i] - py[j]);
+            return integral ? std::round(e) : e;
+        };
+        std::vector<int> perm(n - 1);
+        std::iota(perm.begin(), perm.end(), 1);
+        double best = 1e300;
+        do {
+            double len = d(0, perm.front()) + d(perm.back(), 0);
+            for (int k = 0; k + 1 < n - 1; ++k) len += d(perm[k], perm[k + 1]);
+            best = std::min(best, len);
+        } while (std::next_permutation(perm.begin(), perm.end()));
+        graph::tsp_options opt;
+        opt.core_neighbours = 1;
+        const graph::tsp_result r = graph::solve_tsp(n, d, opt);
+        REQUIRE(r.status == termination::optimal);
+        REQUIRE(static_cast<int>(r.tour.size()) == n);
+        CHECK(r.length == doctest::Approx(best));
+        CHECK(graph::tour_length(r.tour, d) == doctest::Approx(best));
+        CHECK(r.bound == doctest::Approx(best));
+        CHECK(r.root_bound <= best + 1e-6);
+        CHECK(r.core_edges >= n);
+        CHECK(r.core_edges <= n * (n - 1) / 2);
+        CHECK(r.priced_edges <= r.core_edges);
+        CHECK(r.nodes >= 1);
+        priced += r.priced_edges;
+    }
+    CHECK(priced > 0);
 }
