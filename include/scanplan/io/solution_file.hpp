@@ -4,6 +4,7 @@
 
 #include "../core/error.hpp"
 #include "../lp/solver_solution.hpp"
+#include "detail/text_fields.hpp"
 
 #include <cctype>
 #include <charconv>
@@ -49,17 +50,6 @@ inline bool parse_double(const std::string& s, double& v) {
     return false;
 }
 
-inline std::vector<std::string> split_fields(const std::string& line) {
-    std::vector<std::string> f;
-    std::istringstream is(line);
-    for (std::string w; is >> w;) f.push_back(w);
-    return f;
-}
-
-inline std::string lower_case(std::string s) {
-    for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return s;
-}
 
 } // namespace detail
 
@@ -91,7 +81,7 @@ inline solver_solution parse_solver_solution(const std::string& text, const std:
         }
     }
     std::size_t first = 0;
-    while (first < lines.size() && detail::split_fields(lines[first]).empty()) ++first;
+    while (first < lines.size() && detail::fields_of(lines[first]).empty()) ++first;
     if (first == lines.size()) throw parse_error("solution.empty", file, 0, "the solution file is empty");
     auto fail = [&](std::size_t i, const std::string& why) { throw parse_error("solution.bad_line", file, i + 1, why); };
     auto set_value = [&](std::size_t i, const std::string& name, double v) {
@@ -110,10 +100,10 @@ inline solver_solution parse_solver_solution(const std::string& text, const std:
         std::size_t i = first + 2;
         bool feasible = false, columns = false;
         for (; i < lines.size(); ++i) {
-            const auto f = detail::split_fields(lines[i]);
+            const auto f = detail::fields_of(lines[i]);
             if (f.empty()) continue;
             if (lines[i] == "# Primal solution values") {
-                if (i + 1 < lines.size()) feasible = detail::split_fields(lines[i + 1]) == std::vector<std::string>{"Feasible"};
+                if (i + 1 < lines.size()) feasible = detail::fields_of(lines[i + 1]) == std::vector<std::string>{"Feasible"};
                 continue;
             }
             if (f[0] == "Objective" && f.size() == 2) {
@@ -127,7 +117,7 @@ inline solver_solution parse_solver_solution(const std::string& text, const std:
                 const auto k = static_cast<std::size_t>(count);
                 if (i + k >= lines.size()) fail(lines.size() - 1, "the file ends inside the Columns section (" + f[2] + " columns announced)");
                 for (std::size_t j = 1; j <= k; ++j) {
-                    const auto g = detail::split_fields(lines[i + j]);
+                    const auto g = detail::fields_of(lines[i + j]);
                     double v = 0;
                     if (g.size() != 2 || !detail::parse_double(g[1], v)) fail(i + j, "expected '<name> <value>'");
                     set_value(i + j, g[0], v);
@@ -151,7 +141,7 @@ inline solver_solution parse_solver_solution(const std::string& text, const std:
         fail(first, "not a CBC solution ('<status> - objective value <v>') nor a HiGHS one ('Model status')");
     s.status = head.substr(0, at);
     {
-        const auto f = detail::split_fields(head.substr(at + marker.size()));
+        const auto f = detail::fields_of(head.substr(at + marker.size()));
         if (f.size() != 1 || !detail::parse_double(f[0], s.objective)) fail(first, "bad objective value in '" + head + "'");
     }
     const std::string st = detail::lower_case(s.status);
@@ -159,7 +149,7 @@ inline solver_solution parse_solver_solution(const std::string& text, const std:
     s.has_solution = st.find("infeasible") == std::string::npos && st.find("unbounded") == std::string::npos &&
                      st.find("no integer solution") == std::string::npos;
     for (std::size_t i = first + 1; i < lines.size(); ++i) {
-        auto f = detail::split_fields(lines[i]);
+        auto f = detail::fields_of(lines[i]);
         if (f.empty()) continue;
         if (f[0] == "**") f.erase(f.begin());
         double index = 0, v = 0;

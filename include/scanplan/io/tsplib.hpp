@@ -3,6 +3,7 @@
 #pragma once
 
 #include "../core/error.hpp"
+#include "detail/text_fields.hpp"
 #include "detail/text_source.hpp"
 
 #include <algorithm>
@@ -114,31 +115,6 @@ struct tsp_instance {
 
 namespace detail::tsplib {
 
-inline bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
-
-inline std::string_view trim(std::string_view s) {
-    while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
-    while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
-    return s;
-}
-
-inline std::string upper(std::string_view s) {
-    std::string out(s);
-    for (char& c : out)
-        if (c >= 'a' && c <= 'z') c = static_cast<char>(c - 'a' + 'A');
-    return out;
-}
-
-inline void split_fields(std::string_view s, std::vector<std::string_view>& out) {
-    out.clear();
-    std::size_t i = 0;
-    while (i < s.size()) {
-        while (i < s.size() && is_blank(s[i])) ++i;
-        const std::size_t begin = i;
-        while (i < s.size() && !is_blank(s[i])) ++i;
-        if (i > begin) out.push_back(s.substr(begin, i - begin));
-    }
-}
 
 /// Drops one leading '+' (not followed by another sign), as from_chars wants.
 inline bool strip_plus(std::string_view& s) {
@@ -204,7 +180,7 @@ bool contains(const std::string_view (&list)[N], std::string_view s) {
 inline std::string leading_keyword(std::string_view line) {
     std::size_t end = 0;
     while (end < line.size() && line[end] != ':' && !is_blank(line[end])) ++end;
-    return upper(line.substr(0, end));
+    return upper_case(line.substr(0, end));
 }
 
 /// True for a line that starts a section, gives a keyword, or is EOF.
@@ -337,7 +313,7 @@ private:
                      "unknown keyword " + quoted(trim(line.text.substr(0, colon))));
             fail("tsplib.bad_line", line.number, "expected 'KEY : value' or a section keyword, got " + quoted(line.text));
         }
-        if (colon == std::string_view::npos || upper(trim(line.text.substr(0, colon))) != key)
+        if (colon == std::string_view::npos || upper_case(trim(line.text.substr(0, colon))) != key)
             fail("tsplib.bad_line", line.number, "expected '" + key + " : value', got " + quoted(line.text));
         const std::string_view value = trim(line.text.substr(colon + 1));
 
@@ -353,7 +329,7 @@ private:
         if (key == "NAME") {
             inst_.name = value;
         } else if (key == "TYPE") {
-            if (upper(value) != "TSP")
+            if (upper_case(value) != "TSP")
                 fail("tsplib.unsupported_type", line.number,
                      "TYPE " + quoted(value) + " is not supported (only TSP, the symmetric travelling salesman problem)");
         } else if (key == "DIMENSION") {
@@ -366,7 +342,7 @@ private:
             inst_.dimension = static_cast<int>(n);
             dimension_line_ = line.number;
         } else if (key == "EDGE_WEIGHT_TYPE") {
-            const std::string type = upper(value);
+            const std::string type = upper_case(value);
             if (!weight_kind_of(type, kind_)) {
                 static constexpr std::string_view known[] = {"MAX_2D", "MAN_2D", "EUC_3D", "MAX_3D", "MAN_3D",
                                                              "GEOM",   "XRAY1",  "XRAY2",  "SPECIAL"};
@@ -379,13 +355,13 @@ private:
             inst_.edge_weight_type = type;
             has_kind_ = true;
         } else if (key == "EDGE_WEIGHT_FORMAT") {
-            const std::string format = upper(value);
+            const std::string format = upper_case(value);
             if (format != "FUNCTION" && !layout_of(format, layout_))
                 fail("tsplib.unsupported_edge_weight_format", line.number,
                      "EDGE_WEIGHT_FORMAT " + quoted(value) + " is not supported");
             inst_.edge_weight_format = format;
         } else if (key == "NODE_COORD_TYPE") {
-            const std::string type = upper(value);
+            const std::string type = upper_case(value);
             if (type != "TWOD_COORDS" && type != "NO_COORDS")
                 fail("tsplib.unsupported_node_coord_type", line.number,
                      "NODE_COORD_TYPE " + quoted(value) + " is not supported (TWOD_COORDS, NO_COORDS are)");

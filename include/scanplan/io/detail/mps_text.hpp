@@ -2,6 +2,8 @@
 // columns and markers, exact number parsing and printing, unique names, name look-ups.
 #pragma once
 
+#include "text_fields.hpp"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -28,25 +30,6 @@ std::string concat(const Parts&... parts) {
     return s;
 }
 
-inline bool is_blank(char c) { return c == ' ' || c == '\t'; }
-
-inline std::string_view trim(std::string_view s) {
-    while (!s.empty() && is_blank(s.front())) s.remove_prefix(1);
-    while (!s.empty() && is_blank(s.back())) s.remove_suffix(1);
-    return s;
-}
-
-/// Blank-separated fields of `s`, replacing the contents of `out`.
-inline void split_fields(std::string_view s, std::vector<std::string_view>& out) {
-    out.clear();
-    std::size_t i = 0;
-    while (i < s.size()) {
-        while (i < s.size() && is_blank(s[i])) ++i;
-        const std::size_t begin = i;
-        while (i < s.size() && !is_blank(s[i])) ++i;
-        if (i > begin) out.push_back(s.substr(begin, i - begin));
-    }
-}
 
 /// The characters [begin, end) of `s` (clipped to its length).
 inline std::string_view slice(std::string_view s, std::size_t begin, std::size_t end) {
