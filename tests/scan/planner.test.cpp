@@ -5,6 +5,7 @@
 #include "../support/grid_scene.hpp"
 #include "../support/independent_checks.hpp"
 
+#include <scanplan/scan/detail/count_fixing.hpp>
 #include <scanplan/scan/planner.hpp>
 
 #include <algorithm>
@@ -743,4 +744,61 @@ TEST_CASE("every method against brute force with fixed standpoints, closed and o
     }
     CHECK(cases >= 40); // most instances are feasible: the test compares something
     CHECK(proven_onestep >= 10);
+}
+
+TEST_CASE("count fixing leaves out no candidate or step of any plan within the count, by brute force") {
+    // OneStep's level-1 reduced-cost fixing (scan/detail/count_fixing.hpp) on random grid scenes
+    // with fixed standpoints, redundancy 1 and 2, both formulations: every covering, connected
+    // (after-pruning-k-edge-connected) set of at most N* standpoints (and of at most N* + 1) holds
+    // no excluded candidate and no excluded pair; the rule must exclude something somewhere.
+    std::mt19937 rng(4242);
+    long excluded_nodes = 0, excluded_pairs = 0, sets_checked = 0, fixings = 0;
+    for (int instance = 0; instance < 10; ++instance) {
+        auto g = grid_scene(random_rows(rng, 3, 5, 3 + instance % 3), instance % 2 == 0);
+        if (instance % 3 != 2) g.fixed = {static_cast<int>(rng() % 12)};
+        for (int k : {1, 2}) {
+            const int count = brute_force_plan(g, k, true).first;
+            if (count == 0) continue;
+            for (bool paper : {false, true})
+                for (int slack : {0, 1}) {
+                    CAPTURE(instance);
+                    CAPTURE(k);
+                    CAPTURE(paper);
+                    CAPTURE(slack);
+                    scan::plan_options opt;
+                    opt.redundancy = k;
+                    opt.formulation = paper ? scan::plan_formulation::paper : scan::plan_formulation::standard;
+                    const scan::detail::network_problem np = scan::detail::scene_network(g, opt);
+                    const int max_free = count + slack - static_cast<int>(g.fixed.size());
+                    const scan::detail::count_fixing fix = scan::detail::count_fixing_of(np, max_free, {});
+                    if (!paper) REQUIRE_FALSE(fix.cost.empty()); // the paper's flow columns may leave no finite bound
+                    if (fix.cost.empty()) continue;
+                    ++fixings;
+                    CHECK(fix.lp_bound <= count - static_cast<double>(g.fixed.size()) + 1e-6); // a lower bound
+                    for (int v = 0; v < 12; ++v) excluded_nodes += fix.excludes(v);
+                    for (int a = 0; a < 12; ++a)
+                        for (int b = a + 1; b < 12; ++b) excluded_pairs += !fix.excludes(a) && !fix.excludes(b) && fix.excludes(a, b);
+                    unsigned fixed_mask = 0;
+                    for (int f : g.fixed) fixed_mask |= 1u << f;
+                    for (unsigned mask = 1; mask < (1u << 12); ++mask) {
+                        if (std::popcount(mask) > count + slack || (mask & fixed_mask) != fixed_mask) continue;
+                        std::vector<int> chosen;
+                        for (int v = 0; v < 12; ++v)
+                            if (mask >> v & 1) chosen.push_back(v);
+                        if (!covers(g, chosen) || !connected(g, chosen) || !after_pruning_k_edge_connected(g, chosen, k)) continue;
+                        ++sets_checked;
+                        for (int a : chosen) {
+                            CHECK_FALSE(fix.excludes(a));
+                            for (int b : chosen)
+                                if (a < b) CHECK_FALSE(fix.excludes(a, b));
+                        }
+                    }
+                }
+        }
+    }
+    MESSAGE("count fixing: " << fixings << " fixings, " << excluded_nodes << " candidates and " << excluded_pairs << " further pairs excluded; "
+                             << sets_checked << " feasible sets checked");
+    CHECK(sets_checked > 0);
+    CHECK(excluded_nodes > 0);
+    CHECK(excluded_pairs > 0);
 }

@@ -2,6 +2,7 @@
 // standpoints, then the shortest geodesic tour over every candidate pair.
 #pragma once
 
+#include "detail/count_fixing.hpp"
 #include "detail/planning_kit.hpp"
 #include "detail/plan_status.hpp"
 #include "detail/tour_bounds.hpp"
@@ -78,6 +79,12 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
     if (bounds)
         for (int v = 0; v < n; ++v)
             if (!in_start[v] && !np.fixed[v] && bounds->through_node(v) > ub) np.banned[v] = 1;
+    // Level 1's LP: no plan with the start's count uses these candidates or steps (detail::count_fixing).
+    const detail::count_fixing by_count = detail::count_fixing_of(np, tp.max_chosen, {opt.lim, {}, opt.seed});
+    const std::vector<char> tour_banned = np.banned;
+    long count_banned = 0, steps_left_by_tour = 0, steps_left_by_count = 0;
+    for (int v = 0; v < n; ++v)
+        if (!in_start[v] && !np.fixed[v] && !np.banned[v] && by_count.excludes(v)) np.banned[v] = 1, ++count_banned;
     std::vector<char> start_step(static_cast<std::size_t>(n) * n, 0);
     for (std::size_t i = 0; i + 1 < first.standpoints.size() + (opt.closed_tour ? 1 : 0); ++i) {
         const int a = first.standpoints[i], b = first.standpoints[(i + 1) % first.standpoints.size()];
@@ -92,17 +99,22 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
             const double c = g.routes(a, b);
             if (!(c < geometry::geodesic_routes::unreachable)) continue;
             ++pairs;
-            const bool kept = !bounds || start_step[static_cast<std::size_t>(a) * n + b] ||
-                              (!np.banned[a] && !np.banned[b] && bounds->through_step(a, b) <= ub);
-            if (kept) tp.edges.push_back({a, b, c, 0.0, two_node_tour ? 2.0 : 1.0});
+            const bool in_start_tour = start_step[static_cast<std::size_t>(a) * n + b];
+            const bool by_tour = !in_start_tour && (tour_banned[a] || tour_banned[b] || (bounds && bounds->through_step(a, b) > ub));
+            const bool by_lp = !in_start_tour && !by_tour && (np.banned[a] || np.banned[b] || by_count.excludes(a, b));
+            steps_left_by_tour += by_tour;
+            steps_left_by_count += by_lp;
+            if (!by_tour && !by_lp) tp.edges.push_back({a, b, c, 0.0, two_node_tour ? 2.0 : 1.0});
         }
     if (bounds)
         opt.log(log_level::info, "tour bounds: every route >= " + std::to_string(route_bound) + " m; no route <= " +
                                      std::to_string(first.tour_length) + " m uses " +
-                                     std::to_string(std::count(np.banned.begin(), np.banned.end(), 1)) + " of " +
-                                     std::to_string(n) + " candidates or " +
-                                     std::to_string(pairs - static_cast<long>(tp.edges.size())) + " of " +
+                                     std::to_string(std::count(tour_banned.begin(), tour_banned.end(), 1)) + " of " +
+                                     std::to_string(n) + " candidates or " + std::to_string(steps_left_by_tour) + " of " +
                                      std::to_string(pairs) + " steps (left out)");
+    opt.log(log_level::info, "count fixing: cover LP bound " + std::to_string(by_count.lp_bound) + "; no plan of " +
+                                 std::to_string(tp.max_chosen) + " free standpoints uses " + std::to_string(count_banned) +
+                                 " more candidates or " + std::to_string(steps_left_by_count) + " more steps (left out)");
     if (stop_requested()) { // the start plan, with the bound on every route
         // As below when the search stops: the bound on every route, not the start's own tour bound.
         detail::compose_status(out, {detail::count_proof_of(first), {termination::interrupted, route_bound}});

@@ -188,6 +188,15 @@ public:
         if (core_) o.add_separator(*core_);
     }
 
+    /// Every separator's cuts at the fractional point x, for a relaxation
+    /// solved outside branch-and-cut (count_fixing's cut loop).
+    void separate(std::span<const double> x, mip::cut_sink& sink) {
+        const mip::separation_point p{x, false, 0};
+        if (connected_) connected_->separate(p, sink);
+        if (bridges_) bridges_->separate(p, sink);
+        if (core_) core_->separate(p, sink);
+    }
+
 private:
     std::optional<graph::induced_connectivity> connected_;
     std::optional<graph::bridge_separator> bridges_;
