@@ -2,6 +2,7 @@
 // with at most the proven (or the start's) number of standpoints can use, by the cover LP.
 #pragma once
 
+#include "../../model/incremental_lp.hpp"
 #include "../../model/solve.hpp"
 #include "cover_level.hpp"
 #include "network_model.hpp"
@@ -50,32 +51,35 @@ inline count_fixing count_fixing_of(const network_problem& np, int max_chosen, c
     for (var v : cm.m.vars()) cm.m.set_type(v, var_type::continuous);
     network_separators seps(np, cm.network);
     const solve_options so = solve_options_for(o);
-    // The cut loop: the network's cuts at each LP point (valid for every plan) become rows,
-    // until none is found, the bound stalls or the rounds run out.
-    solution s = solve(cm.m, so);
-    lp::lp_problem p = cm.m.lower(); // the rows s was solved with
+    lp::simplex_options lo = so.mip.lp;
+    lo.lim = o.lim;
+    lo.tol = so.mip.tol;
+    // The cut loop on the live LP (re-solved warm): the network's cuts at each LP point (valid
+    // for every plan) become rows, until none is found, the bound stalls or the rounds run out.
+    incremental_lp lp(cm.m, lo);
+    termination t = lp.solve();
+    if (t != termination::optimal) return out;
+    std::vector<double> y(lp.duals().begin(), lp.duals().end()); // the last optimal LP's duals
     double last_bound = -std::numeric_limits<double>::infinity();
-    for (int round = 0; round < count_fixing_rounds && s.status() == termination::optimal; ++round) {
-        if (s.objective_value() < last_bound + 1e-4 * std::max(1.0, std::abs(last_bound))) break;
-        last_bound = s.objective_value();
+    for (int round = 0; round < count_fixing_rounds && t == termination::optimal; ++round) {
+        if (lp.objective_value() < last_bound + 1e-4 * std::max(1.0, std::abs(last_bound))) break;
+        last_bound = lp.objective_value();
         mip::cut_sink sink;
-        seps.separate(s.values(), sink);
+        seps.separate(lp.values(), sink);
         if (sink.empty() || o.lim.time.exhausted()) break;
         for (const mip::cut& c : sink.cuts()) {
             linear_expr e;
             for (std::size_t k = 0; k < c.index.size(); ++k) e += c.value[k] * cm.m.var_at(c.index[k]);
-            cm.m.add_constraint(std::move(e), c.lower, c.upper);
+            lp.add_constraint(bounded_expr{std::move(e), c.lower, c.upper});
         }
-        solution next = solve(cm.m, so);
-        if (next.status() != termination::optimal) break; // keep the last solved LP's duals
-        s = std::move(next);
-        p = cm.m.lower();
+        t = lp.solve();
+        if (t == termination::optimal) y.assign(lp.duals().begin(), lp.duals().end());
     }
-    if (s.status() != termination::optimal || !s.has_duals()) return out;
-    if (static_cast<int>(s.duals().size()) != p.num_rows()) return out;
+    // Rows added after the last optimal solve get multiplier 0 (any multipliers are valid).
+    const lp::lp_problem p = cm.m.lower();
+    y.resize(static_cast<std::size_t>(p.num_rows()), 0.0);
     // Any multipliers give a valid bound; a dual whose sign would meet an infinite row bound
     // (rounding noise) is set to 0 rather than making the bound -inf.
-    std::vector<double> y(s.duals().begin(), s.duals().end());
     for (int i = 0; i < p.num_rows(); ++i)
         if ((y[i] > 0 && !std::isfinite(p.row_lower[i])) || (y[i] < 0 && !std::isfinite(p.row_upper[i]))) y[i] = 0.0;
     const double big = std::numeric_limits<double>::infinity();
