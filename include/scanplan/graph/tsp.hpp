@@ -8,6 +8,7 @@
 #include "../mip/options.hpp"
 #include "../mip/separator.hpp"
 #include "../model/constraint.hpp"
+#include "../model/cuts.hpp"
 #include "../model/incremental_lp.hpp"
 #include "../model/linear_expr.hpp"
 #include "../model/model.hpp"
@@ -23,7 +24,6 @@
 #include <map>
 #include <numeric>
 #include <set>
-#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -77,17 +77,6 @@ struct edge_pricer {
         return rc;
     }
 };
-
-/// x(delta(S)) >= 2 over the edges of `core` (edge k is x[k]).
-inline bounded_expr subtour_row(int n, const std::vector<std::pair<int, int>>& core, const std::vector<var>& x,
-                                std::span<const int> S) {
-    std::vector<char> in(static_cast<std::size_t>(n), 0);
-    for (int v : S) in[v] = 1;
-    linear_expr e; // edges in creation order: every term is appended, O(1)
-    for (std::size_t k = 0; k < core.size(); ++k)
-        if (in[core[k].first] != in[core[k].second]) e.add_term(x[k], 1.0);
-    return std::move(e) >= 2.0;
-}
 
 /// The column of edge 0: the graph separators read edge k at column offset + k,
 /// and x[k] is column x[0] + k (the model holds only the edge variables, made
@@ -197,7 +186,7 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
                 if (sink.empty()) break;
                 // One constraint per distinct node set (S and its complement give the same row).
                 for (const std::vector<int>& S : sep.cut_sets()) {
-                    cut_rows.push_back(lp.add_constraint(detail::subtour_row(n, core, x, S)));
+                    cut_rows.push_back(lp.add_constraint(to_constraint(m, sep.cut_for(S))));
                     sets.push_back(S);
                 }
             }

@@ -50,7 +50,6 @@ inline bool parse_double(const std::string& s, double& v) {
     return false;
 }
 
-
 } // namespace detail
 
 /// Parses a CBC or HiGHS solution file's text (detected by its first line).

@@ -115,7 +115,6 @@ struct tsp_instance {
 
 namespace detail::tsplib {
 
-
 /// Drops one leading '+' (not followed by another sign), as from_chars wants.
 inline bool strip_plus(std::string_view& s) {
     if (!s.empty() && s.front() == '+') {

@@ -7,6 +7,7 @@
 #include "../lp/simplex.hpp"
 #include "../lp/simplex_options.hpp"
 #include "constraint.hpp"
+#include "cuts.hpp"
 #include "linear_expr.hpp"
 #include "model.hpp"
 #include "objective.hpp"
@@ -89,18 +90,9 @@ public:
     /// the model's handle. Errors as model::add_constraint.
     constraint add_constraint(bounded_expr c, std::string name = {}) {
         check_sync("incremental_lp::add_constraint");
-        const double shift = c.expr.constant();
-        std::vector<int> cols;
-        std::vector<double> vals;
-        cols.reserve(c.expr.size());
-        vals.reserve(c.expr.size());
-        for (const linear_term& t : c.expr.terms()) {
-            cols.push_back(t.v.index());
-            vals.push_back(t.coef);
-        }
-        const double lb = c.lb, ub = c.ub;
+        const mip::cut row = to_cut(c); // the row over columns, the constant moved into the bounds
         const constraint h = m_->add_constraint(std::move(c), std::move(name)); // checks handles, bounds, coefficients
-        lp_.add_row(lb - shift, ub - shift, cols, vals);
+        lp_.add_row(row.lower, row.upper, row.index, row.value);
         edited();
         return h;
     }

@@ -20,7 +20,6 @@
 
 namespace scanplan::io::detail {
 
-
 /// Joins text pieces into one string. (Used instead of "text" + temporary,
 /// on which GCC 12 gives a false -Wrestrict warning.)
 template <class... Parts>
@@ -29,7 +28,6 @@ std::string concat(const Parts&... parts) {
     ((s += parts), ...);
     return s;
 }
-
 
 /// The characters [begin, end) of `s` (clipped to its length).
 inline std::string_view slice(std::string_view s, std::size_t begin, std::size_t end) {

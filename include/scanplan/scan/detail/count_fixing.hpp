@@ -2,6 +2,7 @@
 // with at most the proven (or the start's) number of standpoints can use, by the cover LP.
 #pragma once
 
+#include "../../model/cuts.hpp"
 #include "../../model/incremental_lp.hpp"
 #include "../../model/solve.hpp"
 #include "cover_level.hpp"
@@ -67,11 +68,7 @@ inline count_fixing count_fixing_of(const network_problem& np, int max_chosen, c
         mip::cut_sink sink;
         seps.separate(lp.values(), sink);
         if (sink.empty() || o.lim.time.exhausted()) break;
-        for (const mip::cut& c : sink.cuts()) {
-            linear_expr e;
-            for (std::size_t k = 0; k < c.index.size(); ++k) e += c.value[k] * cm.m.var_at(c.index[k]);
-            lp.add_constraint(bounded_expr{std::move(e), c.lower, c.upper});
-        }
+        for (const mip::cut& c : sink.cuts()) lp.add_constraint(to_constraint(cm.m, c));
         t = lp.solve();
         if (t == termination::optimal) y.assign(lp.duals().begin(), lp.duals().end());
     }
