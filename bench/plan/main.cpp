@@ -4,15 +4,19 @@
 //   methods: twostep, onestep, localsearch, ls+onestep (the default four) and auto; --max-redundancy 0 skips the second table
 //        scanplan_bench_plan --tolerances 0,0.02,0.05 [--time-limit S] [--max-candidates N] [SCENE.geojson ...]
 //   only the coverage-tolerance table: TwoStep per scene and tolerance (standpoints, tour, proven, time, rows)
-//        scanplan_bench_plan --proof [--time-limit S] [--methods a,b] [SCENE.geojson ...]
+//        scanplan_bench_plan --proof [--time-limit S] [--methods a,b] [--redundancy K] [SCENE.geojson ...]
 //   only the proof table: per scene and method, each run in a child process (its peak memory):
 //   standpoints and bound, tour and bound, proven gap, OneStep's root gap, live candidates and pairs, nodes, seconds
+// Every plan either table reports is checked against the scene's definition by the tests'
+// independent checks (tests/support/plan_checks.hpp); the "checks" column counts what failed.
 #include <scanplan/geometry/compute_scene_geometry.hpp>
 #include <scanplan/geometry/coverage_tolerance.hpp>
 #include <scanplan/graph/algorithms.hpp>
 #include <scanplan/survey_io/scene.hpp>
 #include <scanplan/scan/detail/coverage_rows.hpp>
 #include <scanplan/scan/planner.hpp>
+
+#include "../../tests/support/plan_checks.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -33,6 +37,14 @@ int bridges_of(const scanplan::scan::plan& p, int n) {
     std::vector<std::pair<int, int>> edges;
     for (const auto& l : p.registration) edges.emplace_back(l.a, l.b);
     return static_cast<int>(scanplan::graph::bridges(n, edges).size());
+}
+
+/// The independent checks of a plan: "ok", or how many failed (each printed to stderr).
+std::string checks_of(const scanplan::geometry::scene_geometry& g, const scanplan::scan::plan& p, int redundancy, bool closed,
+                      const std::string& what) {
+    const auto bad = scanplan::test_support::plan_violations(g, p, redundancy, closed);
+    for (const auto& b : bad) std::fprintf(stderr, "checks: %s: %s\n", what.c_str(), b.c_str());
+    return bad.empty() ? "ok" : std::to_string(bad.size()) + " failed";
 }
 
 /// "proven" gap of a plan: 0 when both levels are proven, the last level's relative gap otherwise, "-" for heuristics.
@@ -87,10 +99,12 @@ struct proof_figures {
     int candidates = 0, live_candidates = 0;
     long pairs = 0, live_pairs = 0;
     char status[24] = {};
+    char checks[16] = {}; ///< the independent plan checks: "ok" or "N failed"
 };
 
 /// Runs one method in a child process and returns its figures and its peak resident memory [MiB].
-std::pair<proof_figures, double> run_in_child(const scanplan::geometry::scene_geometry& g, const scanplan::scan::plan_options& opt) {
+std::pair<proof_figures, double> run_in_child(const scanplan::geometry::scene_geometry& g, const scanplan::scan::plan_options& opt,
+                                              const std::string& what) {
     int fd[2];
     if (pipe(fd) != 0) return {};
     const pid_t pid = fork();
@@ -114,6 +128,8 @@ std::pair<proof_figures, double> run_in_child(const scanplan::geometry::scene_ge
         f.pairs = p.tour_search.pairs;
         f.live_pairs = p.tour_search.live_pairs;
         std::snprintf(f.status, sizeof f.status, "%s", std::string(scanplan::to_string(p.status)).c_str());
+        const std::string checks = p.standpoints.empty() ? "-" : checks_of(g, p, opt.redundancy, opt.closed_tour, what);
+        std::snprintf(f.checks, sizeof f.checks, "%s", checks.c_str());
         const ssize_t w = write(fd[1], &f, sizeof f);
         _exit(w == static_cast<ssize_t>(sizeof f) ? 0 : 1);
     }
@@ -130,13 +146,14 @@ std::pair<proof_figures, double> run_in_child(const scanplan::geometry::scene_ge
 
 /// The proof table (issue: OneStep proven on real scenes): per scene and method.
 void proof_table(const std::vector<std::string>& files, const std::vector<std::string>& methods, double time_limit,
-                 int max_candidates) {
-    std::printf("Proofs (time limit %.0f s per run, each run in its own process): sp (bound), tour (bound), proven gap,\n"
-                "root gap = (tour - root LP bound) / tour of OneStep's tour level, live = candidates / pairs the bounds left,\n"
-                "peak = the run's resident memory, geometry included; proof = seconds to the proof ('-': not proven)\n",
-                time_limit);
-    std::printf("%-14s %-11s %4s %7s %9s %9s %7s %7s %11s %15s %8s %8s %7s %6s %s\n", "scene", "method", "sp", "(bound)", "tour",
-                "(bound)", "gap", "root", "live cands", "live pairs", "nodes", "peak MiB", "s", "proof", "status");
+                 int max_candidates, int redundancy) {
+    std::printf("Proofs (time limit %.0f s per run, redundancy %d, each run in its own process): sp (bound), tour (bound),\n"
+                "proven gap, root gap = (tour - root LP bound) / tour of OneStep's tour level, live = candidates / pairs the\n"
+                "bounds left, peak = the run's resident memory, geometry included; proof = seconds to the proof ('-': not\n"
+                "proven); checks = the independent plan checks of tests/support/plan_checks.hpp\n",
+                time_limit, redundancy);
+    std::printf("%-14s %-11s %4s %7s %9s %9s %7s %7s %11s %15s %8s %8s %7s %6s %-12s %s\n", "scene", "method", "sp", "(bound)", "tour",
+                "(bound)", "gap", "root", "live cands", "live pairs", "nodes", "peak MiB", "s", "proof", "status", "checks");
     for (const auto& file : files) {
         const auto s = scanplan::io::read_scene(file);
         const auto g = scanplan::geometry::compute_scene_geometry(s.description);
@@ -148,7 +165,8 @@ void proof_table(const std::vector<std::string>& files, const std::vector<std::s
             opt.method = scanplan::scan::parse_method(m);
             opt.closed_tour = s.planning.closed_tour;
             opt.lim.time = scanplan::budget::after_seconds(time_limit);
-            const auto [f, peak] = run_in_child(g, opt);
+            opt.redundancy = redundancy;
+            const auto [f, peak] = run_in_child(g, opt, name + " " + m);
             runs.push_back(f);
             char root[16] = "-", cands[24] = "-", pairs[32] = "-", proof[16] = "-";
             if (f.tour_search && f.tour > 0) {
@@ -157,9 +175,9 @@ void proof_table(const std::vector<std::string>& files, const std::vector<std::s
                 std::snprintf(pairs, sizeof pairs, "%ld/%ld", f.live_pairs, f.pairs);
             }
             if (f.optimal) std::snprintf(proof, sizeof proof, "%.1f", f.seconds);
-            std::printf("%-14s %-11s %4d %7.1f %9.2f %9.2f %6.1f%% %7s %11s %15s %8lld %8.0f %7.1f %6s %s\n", name.c_str(), m.c_str(),
-                        f.standpoints, f.bound_standpoints, f.tour, f.bound_tour, 100.0 * f.gap, root, cands, pairs, f.nodes, peak,
-                        f.seconds, proof, f.status);
+            std::printf("%-14s %-11s %4d %7.1f %9.2f %9.2f %6.1f%% %7s %11s %15s %8lld %8.0f %7.1f %6s %-12s %s\n", name.c_str(),
+                        m.c_str(), f.standpoints, f.bound_standpoints, f.tour, f.bound_tour, 100.0 * f.gap, root, cands, pairs,
+                        f.nodes, peak, f.seconds, proof, f.status, f.checks);
             std::fflush(stdout);
         }
         // Where OneStep is proven: the other methods' tour gaps to its optimum (the paper: LocalSearch 0.7 %, TwoStep 17 %).
@@ -174,7 +192,7 @@ void proof_table(const std::vector<std::string>& files, const std::vector<std::s
 
 int main(int argc, char** argv) {
     double time_limit = 600.0;
-    int max_candidates = 660, max_redundancy = 2;
+    int max_candidates = 660, max_redundancy = 2, redundancy = 1;
     std::vector<std::string> methods = {"twostep", "onestep", "localsearch", "ls+onestep"}, files;
     std::vector<double> tolerances;
     bool proof = false;
@@ -186,6 +204,7 @@ int main(int argc, char** argv) {
         if (std::strcmp(argv[k], "--time-limit") == 0 && k + 1 < argc) time_limit = std::stod(argv[++k]);
         else if (std::strcmp(argv[k], "--max-candidates") == 0 && k + 1 < argc) max_candidates = std::stoi(argv[++k]);
         else if (std::strcmp(argv[k], "--max-redundancy") == 0 && k + 1 < argc) max_redundancy = std::stoi(argv[++k]);
+        else if (std::strcmp(argv[k], "--redundancy") == 0 && k + 1 < argc) redundancy = std::stoi(argv[++k]);
         else if (std::strcmp(argv[k], "--tolerances") == 0 && k + 1 < argc) {
             std::stringstream ss(argv[++k]);
             for (std::string t; std::getline(ss, t, ',');) tolerances.push_back(std::stod(t));
@@ -205,17 +224,19 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (proof) {
-        proof_table(files, methods, time_limit, max_candidates);
+        proof_table(files, methods, time_limit, max_candidates, redundancy);
         return 0;
     }
     std::printf("Table 2 (time limit %.0f s per method; LocalSearch np=2, i=2)\n", time_limit);
     std::printf("%-14s %6s", "scene", "cands");
-    for (const auto& m : methods) std::printf(" | %-11s %4s %8s %9s %7s %6s %-11s", m.c_str(), "sp", "s", "tour", "gap", "proven", "stage");
+    for (const auto& m : methods)
+        std::printf(" | %-11s %4s %8s %9s %7s %6s %-11s %-8s", m.c_str(), "sp", "s", "tour", "gap", "proven", "stage", "checks");
     std::printf("\n");
     struct redundancy_cell {
         int sp, bridges;
         double tour, s;
         bool proven;
+        std::string checks;
     };
     std::vector<std::pair<std::string, std::vector<redundancy_cell>>> rows; // per scene, per k = 1..max_redundancy
     for (const auto& f : files) {
@@ -234,9 +255,11 @@ int main(int argc, char** argv) {
         }
         std::printf("%-14s %6d", name.c_str(), n);
         for (std::size_t i = 0; i < methods.size(); ++i)
-            std::printf(" | %-11s %4zu %8.1f %9.2f %7s %6s %-11s", "", plans[i].standpoints.size(), plans[i].time_s,
+            std::printf(" | %-11s %4zu %8.1f %9.2f %7s %6s %-11s %-8s", "", plans[i].standpoints.size(), plans[i].time_s,
                         plans[i].tour_length, gap_of(plans[i]).c_str(), plans[i].optimal ? "yes" : "no",
-                        plans[i].stage.empty() ? "-" : plans[i].stage.c_str());
+                        plans[i].stage.empty() ? "-" : plans[i].stage.c_str(),
+                        plans[i].standpoints.empty() ? "-"
+                                                     : checks_of(g, plans[i], 1, s.planning.closed_tour, name + " " + methods[i]).c_str());
         std::printf("\n");
         for (const auto& p : plans) // auto: how long each stage ran
             if (!p.stages.empty()) {
@@ -266,19 +289,22 @@ int main(int argc, char** argv) {
             opt.redundancy = k;
             const auto p = scanplan::scan::solve_plan(g, opt);
             rows.back().second.push_back(
-                {static_cast<int>(p.standpoints.size()), bridges_of(p, n), p.tour_length, p.time_s, p.optimal});
+                {static_cast<int>(p.standpoints.size()), bridges_of(p, n), p.tour_length, p.time_s, p.optimal,
+                 p.standpoints.empty() ? "-" : checks_of(g, p, k, opt.closed_tour, name + " k=" + std::to_string(k))});
         }
     }
     std::printf("\nRedundancy 1 to %d (TwoStep; bridges = single registrations whose failure splits the network,\n"
                 "counted before pruning; sp 0 = infeasible or no plan within the limit)\n",
                 max_redundancy);
     std::printf("%-14s", "scene");
-    for (int k = 1; k <= max_redundancy; ++k) std::printf(" | k=%-2d %4s %9s %7s %7s %6s", k, "sp", "tour", "bridges", "s", "proven");
+    for (int k = 1; k <= max_redundancy; ++k)
+        std::printf(" | k=%-2d %4s %9s %7s %7s %6s %-8s", k, "sp", "tour", "bridges", "s", "proven", "checks");
     std::printf("\n");
     for (const auto& [scene, cells] : rows) {
         std::printf("%-14s", scene.c_str());
         for (const auto& c : cells)
-            std::printf(" | %4s %4d %9.2f %7d %7.1f %6s", "", c.sp, c.tour, c.bridges, c.s, c.proven ? "yes" : "no");
+            std::printf(" | %4s %4d %9.2f %7d %7.1f %6s %-8s", "", c.sp, c.tour, c.bridges, c.s, c.proven ? "yes" : "no",
+                        c.checks.c_str());
         std::printf("\n");
     }
     return 0;

@@ -3,6 +3,7 @@
 #include <doctest/doctest.h>
 
 #include "../support/independent_checks.hpp"
+#include "../support/plan_checks.hpp"
 #include "../support/shipped_scenes.hpp"
 
 #include <scanplan/geometry/compute_scene_geometry.hpp>
@@ -33,60 +34,11 @@ const g::scene_geometry& scene(const std::string& name) {
     return it->second;
 }
 
-/// Every property a plan must have, checked from the scene's definition.
+/// Every property a plan must have, checked from the scene's definition (test_support::plan_violations).
 void check_plan(const g::scene_geometry& geo, const scan::plan& p, int redundancy, bool closed) {
-    REQUIRE_FALSE(p.standpoints.empty());
-    const int n = static_cast<int>(geo.candidates.size());
-    std::vector<char> on(n, 0);
-    for (int v : p.standpoints) {
-        REQUIRE(v >= 0);
-        REQUIRE(v < n);
-        CHECK_MESSAGE(!on[v], "standpoint " << v << " visited twice");
-        on[v] = 1;
-    }
-    for (int f : geo.fixed) CHECK(on[f]);
-    // Coverage: every coverable segment is observed by a standpoint, by the
-    // coverage rows and, independently, by a ray test at its midpoint.
-    double missed_exact = 0, missed_ray = 0;
-    for (const auto& s : geo.segments) {
-        if (std::none_of(s.observers.begin(), s.observers.end(), [&](int v) { return on[v] != 0; }))
-            missed_exact += s.length;
-        const double t = 0.5 * (s.t0 + s.t1);
-        if (std::none_of(p.standpoints.begin(), p.standpoints.end(),
-                         [&](int v) { return test_support::ray_sees(geo, geo.candidates[v], s.wall, t); }))
-            missed_ray += s.length;
-    }
-    CHECK(missed_exact == 0.0);
-    CHECK(missed_ray <= 0.005 * geo.coverable_length); // critical-point rounding only
-    // Registration: every link registrable by the spec's rule, every registrable standpoint pair linked.
-    std::set<std::pair<int, int>> registrable;
-    for (const auto& o : geo.overlaps)
-        if (on[o.p] && on[o.q] && o.wall >= geo.parameters.min_wall_overlap && o.floor >= geo.parameters.min_floor_overlap)
-            registrable.insert({std::min(o.p, o.q), std::max(o.p, o.q)});
-    std::set<std::pair<int, int>> links;
-    for (const auto& l : p.registration) links.insert({l.a, l.b});
-    CHECK(links == registrable);
-    std::vector<std::pair<int, int>> edges(links.begin(), links.end());
-    std::vector<graph::weighted_edge> weighted;
-    for (auto [a, b] : edges) weighted.push_back({a, b, 1.0});
-    int components = 0;
-    for (const auto& c : graph::components(n, weighted, 0.5))
-        if (on[c.front()] || std::any_of(c.begin(), c.end(), [&](int v) { return on[v] != 0; })) ++components;
-    CHECK(components == 1);
-    if (redundancy >= 2) // after pruning the pendant standpoints once, k edge-disjoint paths join every two left
-        CHECK(test_support::pruned_edge_connectivity(n, edges) >= redundancy);
-    // Route: the geodesic paths between consecutive standpoints stay in P, outside
-    // the restricted areas, cross no wall, and add up to the reported length.
-    double length = 0;
-    const std::size_t legs = closed ? p.standpoints.size() : p.standpoints.size() - 1;
-    for (std::size_t s = 0; s < legs && p.standpoints.size() > 1; ++s) {
-        const int a = p.standpoints[s], b = p.standpoints[(s + 1) % p.standpoints.size()];
-        const auto path = geo.routes.path(a, b);
-        REQUIRE(path.size() >= 2);
-        CHECK(test_support::in_free_space(geo, path));
-        length += test_support::polyline_length(path);
-    }
-    CHECK(p.tour_length == doctest::Approx(length).epsilon(1e-6));
+    const std::vector<std::string> bad = test_support::plan_violations(geo, p, redundancy, closed);
+    for (const auto& b : bad) MESSAGE(b);
+    CHECK(bad.empty());
 }
 
 /// Every method with each redundancy. LocalSearch and OneStep start from this
@@ -131,6 +83,33 @@ void check_methods(const std::string& name, double time_limit, std::initializer_
 
 TEST_CASE("plans on waterloo_a: every method and redundancy 1, 2 and 3 pass the independent checks") {
     check_methods("waterloo_a", 20.0, {1, 2, 3});
+}
+
+TEST_CASE("the independent plan checks reject broken plans") {
+    // plan_violations must be able to fail: each defect, made on a valid TwoStep plan, is named.
+    const auto& geo = scene("waterloo_a");
+    scan::plan_options opt;
+    opt.lim.time = budget::after_seconds(20.0);
+    const scan::plan good = scan::solve_plan(geo, opt);
+    REQUIRE(test_support::plan_violations(geo, good, 1, true).empty());
+    auto named = [&](const scan::plan& p, const std::string& what) {
+        const auto bad = test_support::plan_violations(geo, p, what == "redundancy 5" ? 5 : 1, true);
+        CAPTURE(what);
+        CHECK(std::any_of(bad.begin(), bad.end(), [&](const std::string& b) { return b.find(what) != std::string::npos; }));
+    };
+    scan::plan longer = good;
+    longer.tour_length += 1.0;
+    named(longer, "tour length");
+    scan::plan unlinked = good;
+    unlinked.registration.pop_back();
+    named(unlinked, "registration");
+    scan::plan twice = good;
+    twice.standpoints.push_back(twice.standpoints.front());
+    named(twice, "visited twice");
+    scan::plan fewer = good; // a standpoint left out: some wall it alone observed, or its links, go missing
+    fewer.standpoints.erase(fewer.standpoints.begin());
+    CHECK_FALSE(test_support::plan_violations(geo, fewer, 1, true).empty());
+    named(good, "redundancy 5"); // not what a redundancy-1 plan of waterloo_a has
 }
 
 TEST_CASE("the default and paper formulations agree on waterloo_c's fewest standpoints") {
