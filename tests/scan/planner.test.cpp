@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
+#include <map>
 #include <cmath>
 #include <numeric>
 #include <random>
@@ -801,4 +802,105 @@ TEST_CASE("count fixing leaves out no candidate or step of any plan within the c
     CHECK(sets_checked > 0);
     CHECK(excluded_nodes > 0);
     CHECK(excluded_pairs > 0);
+}
+
+TEST_CASE("tour-level cuts never cut off a covering route, by brute force") {
+    // scan::detail::tour_level_cuts (rooted subtour cuts y(delta(S)) >= 2 x_i, covering-tour cuts
+    // y(delta(S)) >= 2 for S holding one coverage row and missing another) separated at random
+    // fractional points with every source row tried: on random grid scenes, closed and open routes,
+    // fixed standpoints in two of three, redundancy 1 and 2, every feasible set of 2 to N* + 1
+    // standpoints and every route through it (each cycle, or each path from the depot) satisfies
+    // every cut; both kinds occur, each cut off the point it came from.
+    std::mt19937 rng(99);
+    long rooted = 0, covering = 0, routes = 0;
+    for (int instance = 0; instance < 8; ++instance) {
+        auto g = grid_scene(random_rows(rng, 3, 4, 3 + instance % 3), instance % 2 == 0);
+        if (instance % 3 != 2) g.fixed = {static_cast<int>(rng() % 12)};
+        for (int k : {1, 2})
+            for (bool closed : {true, false}) {
+                CAPTURE(instance);
+                CAPTURE(k);
+                CAPTURE(closed);
+                const int count = brute_force_plan(g, k, closed).first;
+                if (count == 0) continue;
+                scan::plan_options opt;
+                opt.redundancy = k;
+                const scan::detail::network_problem np = scan::detail::scene_network(g, opt);
+                scan::detail::tour_problem tp;
+                const int n = np.nodes;
+                tp.in_tour.assign(n, 1);
+                tp.depot = !closed;
+                tp.max_chosen = count + 1 - static_cast<int>(g.fixed.size());
+                for (int a = 0; a < n; ++a)
+                    for (int b = a + 1; b < n; ++b) tp.edges.push_back({a, b, g.routes(a, b), 0.0, closed ? 2.0 : 1.0});
+                if (tp.depot)
+                    for (int a = 0; a < n; ++a) tp.edges.push_back({a, n, 0.0, 0.0, 1.0});
+                const scan::detail::tour_model tm = scan::detail::build_tour_level(np, tp);
+                graph::rooted_subtour_cuts sep = scan::detail::tour_level_cuts(np, tp, tm);
+                sep.set_root_limits(1000, 100000, 100000, 100000);
+                const auto num_vars = static_cast<std::size_t>(tm.m.num_vars());
+                auto lhs_of = [](const mip::cut& c, const std::vector<double>& x) {
+                    double lhs = 0;
+                    for (std::size_t t = 0; t < c.index.size(); ++t) lhs += c.value[t] * x[c.index[t]];
+                    return lhs;
+                };
+                std::vector<mip::cut> cuts;
+                std::uniform_real_distribution<double> unit(0.0, 1.0);
+                for (int point = 0; point < 15; ++point) {
+                    std::vector<double> x(num_vars, 0.0);
+                    for (const var& v : tm.tour_var) x[v.index()] = unit(rng);
+                    if (tp.depot) x[tm.tour_var.back().index()] = 1.0;
+                    for (const var& y : tm.y) x[y.index()] = unit(rng) < 0.15 ? unit(rng) : 0.0;
+                    mip::cut_sink sink;
+                    sep.separate(mip::separation_point{x, false, 0}, sink);
+                    for (const mip::cut& c : sink.cuts()) {
+                        const double lhs = lhs_of(c, x);
+                        CHECK((lhs > c.upper + 1e-9 || lhs < c.lower - 1e-9)); // violated where found
+                        (c.upper == -1.0 ? covering : rooted) += 1;
+                        cuts.push_back(c);
+                    }
+                }
+                // Every route of every feasible set, as an integral point of the tour level.
+                std::map<std::pair<int, int>, int> edge_of;
+                for (std::size_t e = 0; e < tm.local_edges.size(); ++e) {
+                    const auto [a, b] = tm.local_edges[e];
+                    edge_of[{std::min(a, b), std::max(a, b)}] = static_cast<int>(e);
+                }
+                unsigned fixed_mask = 0;
+                for (int f : g.fixed) fixed_mask |= 1u << f;
+                for (unsigned mask = 1; mask < (1u << 12); ++mask) {
+                    const int size = std::popcount(mask);
+                    if (size < 2 || size > std::min(count + 1, 6) || (mask & fixed_mask) != fixed_mask) continue;
+                    std::vector<int> chosen;
+                    for (int v = 0; v < 12; ++v)
+                        if (mask >> v & 1) chosen.push_back(v);
+                    if (!covers(g, chosen) || !connected(g, chosen) || !after_pruning_k_edge_connected(g, chosen, k)) continue;
+                    std::vector<int> order = chosen; // closed: cycles from chosen[0]; open: every path
+                    do {
+                        if (closed && order.front() != chosen.front()) break;
+                        std::vector<double> x(num_vars, 0.0);
+                        for (int v : chosen) x[tm.tour_var[tm.tour_id[v]].index()] = 1.0;
+                        std::vector<int> cycle(order.begin(), order.end());
+                        if (tp.depot) {
+                            x[tm.tour_var.back().index()] = 1.0;
+                            cycle.insert(cycle.begin(), n);
+                        }
+                        for (std::size_t s = 0; s < cycle.size(); ++s) {
+                            const int a = tm.tour_id[cycle[s]], b = tm.tour_id[cycle[(s + 1) % cycle.size()]];
+                            x[tm.y[edge_of.at({std::min(a, b), std::max(a, b)})].index()] += 1.0;
+                        }
+                        ++routes;
+                        for (const mip::cut& c : cuts) {
+                            const double lhs = lhs_of(c, x);
+                            CHECK(lhs <= c.upper + 1e-9);
+                            CHECK(lhs >= c.lower - 1e-9);
+                        }
+                    } while (std::next_permutation(order.begin(), order.end()));
+                }
+            }
+    }
+    MESSAGE("tour-level cuts: " << rooted << " rooted and " << covering << " covering-tour cuts checked on " << routes << " routes");
+    CHECK(routes > 0);
+    CHECK(rooted > 0);
+    CHECK(covering > 0);
 }

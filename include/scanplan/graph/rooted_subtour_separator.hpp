@@ -37,6 +37,13 @@ public:
     /// visited node), y(delta(S)) >= 2 for every S holding R1 and missing R2.
     void set_rows(std::vector<std::vector<int>> rows) { rows_ = std::move(rows); }
 
+    /// Separation effort per call at the root (the tree uses a tenth of the flows):
+    /// source rows (the smallest first) and flows and cuts for the row pairs,
+    /// flows for the rooted cuts.
+    void set_root_limits(int row_sources, int row_flows, int row_cuts, int rooted_flows) {
+        row_sources_ = row_sources, row_flows_ = row_flows, row_cuts_ = row_cuts, rooted_flows_ = rooted_flows;
+    }
+
     void separate(const mip::separation_point& p, mip::cut_sink& sink) {
         if (roots_.empty() || k_ < 2) return;
         const auto& x = p.x;
@@ -47,7 +54,7 @@ public:
         }
         separate_row_pairs(support, p.depth, sink);
         int flows = 0;
-        const int max_flows = p.depth == 0 ? 48 : 8;
+        const int max_flows = p.depth == 0 ? rooted_flows_ : std::max(1, rooted_flows_ / 6);
         for (const auto& R : roots_) {
             std::vector<int> map(k_), in_root(k_, 0);
             for (int v : R) in_root[v] = 1;
@@ -116,19 +123,19 @@ private:
     void separate_row_pairs(const std::vector<graph::weighted_edge>& support, int depth,
                             mip::cut_sink& sink) {
         if (rows_.size() < 2) return;
-        const int max_flows = depth == 0 ? 200 : 20;
+        const int max_flows = depth == 0 ? row_flows_ : std::max(1, row_flows_ / 10);
         int flows = 0, added = 0;
         std::vector<int> order(rows_.size());
         std::iota(order.begin(), order.end(), 0);
         std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rows_[a].size() < rows_[b].size(); });
-        for (std::size_t a = 0; a < std::min<std::size_t>(3, order.size()); ++a) {
+        for (std::size_t a = 0; a < std::min<std::size_t>(static_cast<std::size_t>(row_sources_), order.size()); ++a) {
             const auto& R1 = rows_[order[a]];
             std::vector<char> in1(k_, 0);
             for (int v : R1) in1[v] = 1;
             for (std::size_t b = 0; b < rows_.size(); ++b) {
                 const auto& R2 = rows_[b];
                 if (std::any_of(R2.begin(), R2.end(), [&](int v) { return in1[v] != 0; })) continue;
-                if (flows++ >= max_flows || added >= 40) return;
+                if (flows++ >= max_flows || added >= row_cuts_) return;
                 std::vector<int> map(k_);
                 std::vector<char> in2(k_, 0);
                 for (int v : R2) in2[v] = 1;
@@ -149,6 +156,7 @@ private:
     }
 
     std::vector<std::vector<int>> rows_;
+    int row_sources_ = 3, row_flows_ = 200, row_cuts_ = 40, rooted_flows_ = 48;
     int k_;
     std::vector<std::pair<int, int>> edges_;
     std::vector<int> node_cols_, edge_cols_;

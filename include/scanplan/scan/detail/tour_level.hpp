@@ -131,6 +131,38 @@ inline tour_model build_tour_level(const network_problem& np, const tour_problem
     return tm;
 }
 
+/// The tour level's cuts at fractional points (default formulation): rooted
+/// subtour cuts y(delta(S)) >= 2 x_i for S outside a set that holds a visited
+/// node in every plan (the depot, up to three fixed tour nodes, the smallest
+/// coverage rows, up to four sets in all), and covering-tour cuts
+/// y(delta(S)) >= 2 for S holding one coverage row and missing another
+/// (graph::rooted_subtour_cuts). Only rows wholly made of tour nodes count.
+inline graph::rooted_subtour_cuts tour_level_cuts(const network_problem& np, const tour_problem& tp, const tour_model& tm) {
+    const std::vector<int>& tour_id = tm.tour_id;
+    const int m = np.nodes;
+    std::vector<std::vector<int>> roots;
+    if (tp.depot) roots.push_back({tour_id[m]});
+    for (int v = 0; v < m && roots.size() < 3; ++v)
+        if (!np.fixed.empty() && np.fixed[v] && tour_id[v] >= 0) roots.push_back({tour_id[v]});
+    std::vector<std::vector<int>> tour_rows; // the coverage rows in tour ids
+    for (const auto& r : np.rows)
+        if (std::all_of(r.begin(), r.end(), [&](int v) { return tour_id[v] >= 0; })) {
+            std::vector<int> R;
+            for (int v : r) R.push_back(tour_id[v]);
+            tour_rows.push_back(std::move(R));
+        }
+    {
+        std::vector<const std::vector<int>*> by_size;
+        for (const auto& R : tour_rows) by_size.push_back(&R);
+        std::stable_sort(by_size.begin(), by_size.end(), [](auto* a, auto* b) { return a->size() < b->size(); });
+        for (std::size_t i = 0; i < by_size.size() && roots.size() < 4; ++i) roots.push_back(*by_size[i]);
+    }
+    graph::rooted_subtour_cuts rooted(static_cast<int>(tm.tour_var.size()), tm.local_edges, columns_of(tm.tour_var),
+                                      columns_of(tm.y), std::move(roots));
+    rooted.set_rows(std::move(tour_rows));
+    return rooted;
+}
+
 /// Tour level: min tour cost over the network problem with the tour
 /// problem's degree rows and edges; generalized subtour cuts y(delta(S)) >=
 /// 2 (x_i + x_j - 1) by max-flow (the paper formulation: only at integral
@@ -156,33 +188,7 @@ inline level_result solve_tour_level(const network_problem& np, const tour_probl
     seps.attach(so);
     graph::connectivity_separator tour(k, local_edges, tour_col, y, 2);
     lazy_only<graph::connectivity_separator> lazy_tour(tour);
-    // Root sets for the rooted cuts: the depot, fixed tour nodes, the smallest coverage rows.
-    std::vector<std::vector<int>> roots;
-    if (tp.depot) roots.push_back({tour_id[m]});
-    for (int v = 0; v < m && roots.size() < 3; ++v)
-        if (!np.fixed.empty() && np.fixed[v] && tour_id[v] >= 0) roots.push_back({tour_id[v]});
-    {
-        std::vector<const std::vector<int>*> rows;
-        for (const auto& r : np.rows)
-            if (std::all_of(r.begin(), r.end(), [&](int v) { return tour_id[v] >= 0; })) rows.push_back(&r);
-        std::stable_sort(rows.begin(), rows.end(), [](auto* a, auto* b) { return a->size() < b->size(); });
-        for (std::size_t i = 0; i < rows.size() && roots.size() < 4; ++i) {
-            std::vector<int> R;
-            for (int v : *rows[i]) R.push_back(tour_id[v]);
-            roots.push_back(std::move(R));
-        }
-    }
-    graph::rooted_subtour_cuts rooted(k, local_edges, tour_col, y, std::move(roots));
-    {
-        std::vector<std::vector<int>> tour_rows;
-        for (const auto& r : np.rows)
-            if (std::all_of(r.begin(), r.end(), [&](int v) { return tour_id[v] >= 0; })) {
-                std::vector<int> R;
-                for (int v : r) R.push_back(tour_id[v]);
-                tour_rows.push_back(std::move(R));
-            }
-        rooted.set_rows(std::move(tour_rows));
-    }
+    graph::rooted_subtour_cuts rooted = tour_level_cuts(np, tp, tm);
     if (np.paper) {
         so.add_separator(lazy_tour);
     } else {
