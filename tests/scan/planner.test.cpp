@@ -847,10 +847,15 @@ TEST_CASE("tour-level cuts never cut off a covering route, by brute force") {
                 std::vector<mip::cut> cuts;
                 std::uniform_real_distribution<double> unit(0.0, 1.0);
                 for (int point = 0; point < 15; ++point) {
+                    // Sparse random y, and x from the degree rows y(delta(v)) = 2 x_v, on which the
+                    // cuts' inside form and their delta form agree.
                     std::vector<double> x(num_vars, 0.0);
-                    for (const var& v : tm.tour_var) x[v.index()] = unit(rng);
-                    if (tp.depot) x[tm.tour_var.back().index()] = 1.0;
-                    for (const var& y : tm.y) x[y.index()] = unit(rng) < 0.15 ? unit(rng) : 0.0;
+                    for (std::size_t e = 0; e < tm.y.size(); ++e) {
+                        const double ye = unit(rng) < 0.15 ? unit(rng) : 0.0;
+                        x[tm.y[e].index()] = ye;
+                        x[tm.tour_var[tm.local_edges[e].first].index()] += ye / 2;
+                        x[tm.tour_var[tm.local_edges[e].second].index()] += ye / 2;
+                    }
                     mip::cut_sink sink;
                     sep.separate(mip::separation_point{x, false, 0}, sink);
                     for (const mip::cut& c : sink.cuts()) {
