@@ -7,7 +7,6 @@
 #include "../support/shipped_scenes.hpp"
 
 #include <scanplan/geometry/compute_scene_geometry.hpp>
-#include <scanplan/graph/algorithms.hpp>
 #include <scanplan/survey_io/scene.hpp>
 #include <scanplan/scan/detail/coverage_rows.hpp>
 #include <scanplan/scan/planner.hpp>
@@ -15,7 +14,6 @@
 #include <algorithm>
 #include <initializer_list>
 #include <map>
-#include <set>
 #include <string>
 #include <tuple>
 #include <vector>

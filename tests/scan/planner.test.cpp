@@ -11,8 +11,8 @@
 #include <algorithm>
 #include <atomic>
 #include <bit>
-#include <map>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <random>
 #include <string>
