@@ -35,7 +35,12 @@ public:
 
     /// Covering-tour cuts too: for two disjoint rows R1, R2 (each holds a
     /// visited node), y(delta(S)) >= 2 for every S holding R1 and missing R2.
-    void set_rows(std::vector<std::vector<int>> rows) { rows_ = std::move(rows); }
+    void set_rows(std::vector<std::vector<int>> rows) {
+        rows_ = std::move(rows);
+        by_size_.resize(rows_.size()); // the source rows of every call: the smallest first
+        std::iota(by_size_.begin(), by_size_.end(), 0);
+        std::stable_sort(by_size_.begin(), by_size_.end(), [&](int a, int b) { return rows_[a].size() < rows_[b].size(); });
+    }
 
     /// Separation effort per call at the root (the tree uses a tenth of the flows):
     /// source rows (the smallest first) and flows and cuts for the row pairs,
@@ -125,11 +130,8 @@ private:
         if (rows_.size() < 2) return;
         const int max_flows = depth == 0 ? row_flows_ : std::max(1, row_flows_ / 10);
         int flows = 0, added = 0;
-        std::vector<int> order(rows_.size());
-        std::iota(order.begin(), order.end(), 0);
-        std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return rows_[a].size() < rows_[b].size(); });
-        for (std::size_t a = 0; a < std::min<std::size_t>(static_cast<std::size_t>(row_sources_), order.size()); ++a) {
-            const auto& R1 = rows_[order[a]];
+        for (std::size_t a = 0; a < std::min<std::size_t>(static_cast<std::size_t>(row_sources_), by_size_.size()); ++a) {
+            const auto& R1 = rows_[by_size_[a]];
             std::vector<char> in1(k_, 0);
             for (int v : R1) in1[v] = 1;
             for (std::size_t b = 0; b < rows_.size(); ++b) {
@@ -156,6 +158,7 @@ private:
     }
 
     std::vector<std::vector<int>> rows_;
+    std::vector<int> by_size_; ///< rows_ indices by size, ascending (stable)
     int row_sources_ = 3, row_flows_ = 200, row_cuts_ = 40, rooted_flows_ = 48;
     int k_;
     std::vector<std::pair<int, int>> edges_;
