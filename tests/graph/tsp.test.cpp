@@ -113,3 +113,19 @@ TEST_CASE("solve_tsp with a one-neighbour core prices edges in and proves the br
     }
     CHECK(priced > 0);
 }
+
+TEST_CASE("solve_tsp stopped early reports a bound below the known optimum (kroA100, 3 nodes)") {
+    // Stopped by a node limit, the branch-and-cut's bound holds only for tours inside
+    // the core; the bound reported is the smaller of it and the root bound plus the
+    // least reduced cost of an edge left out, and must not pass the optimum 21282.
+    const auto optima = test::known_optima("tsplib/");
+    const io::tsp_instance inst = io::read_tsplib(test::data_path("tsplib/kroA100.tsp"));
+    const auto d = [&inst](int i, int j) { return static_cast<double>(inst.distance(i, j)); };
+    graph::tsp_options opt;
+    opt.lim.node_limit = 3;
+    const graph::tsp_result r = graph::solve_tsp(inst.dimension, d, opt);
+    REQUIRE(r.status == termination::node_limit);
+    CHECK(r.bound <= optima.at("tsplib/kroA100.tsp") + 1e-6);
+    CHECK(r.bound >= r.root_bound - 1e-6 * r.root_bound);
+    CHECK(r.length >= optima.at("tsplib/kroA100.tsp") - 1e-6);
+}

@@ -262,8 +262,15 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
         res.length = best_len;
         res.core_edges = static_cast<int>(core.size());
         if (t != termination::optimal) {
+            // The core's bound holds for tours inside the core; a tour through an edge e
+            // left out costs at least root + rc_e (the root duals are feasible for every
+            // edge: pricing ended with none negative).
+            double outside = lp::inf;
+            for (int u = 0; u < n; ++u)
+                for (int v = u + 1; v < n; ++v)
+                    if (!edge_var.count({u, v})) outside = std::min(outside, root + pricer.reduced_cost(d(u, v), u, v));
             res.status = t;
-            res.bound = s.bound();
+            res.bound = std::min(s.bound(), outside);
             res.seconds = clock.elapsed_s();
             return res;
         }
