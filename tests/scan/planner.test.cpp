@@ -909,3 +909,105 @@ TEST_CASE("tour-level cuts never cut off a covering route, by brute force") {
     CHECK(rooted > 0);
     CHECK(covering > 0);
 }
+
+TEST_CASE("the tour level on a core of its edges reaches the brute-force optimum (pricing, final check, shores)") {
+    // scan::detail::solve_tour_level_on_core from TwoStep's plan with one neighbour per node and
+    // two edges priced in per round, so that the root prices edges in and the final reduced-cost
+    // check has edges to judge: on random grid scenes, closed and open routes, fixed standpoints in two
+    // of three, redundancy 1 and 2, its optimum is the brute-force shortest route over plans of
+    // the fewest standpoints, and stopped after one node its bound stays below that optimum.
+    // Every cut's recorded shore gives the coefficients the row has on the edges it was cut on.
+    std::mt19937 rng(1234);
+    long priced = 0, passes = 0, shores_checked = 0, stopped = 0, shorter = 0;
+    for (int instance = 0; instance < 24; ++instance) {
+        auto g = grid_scene(random_rows(rng, 3, 4, 3 + instance % 3), instance % 2 == 0);
+        if (instance % 3 != 2) g.fixed = {static_cast<int>(rng() % 12)};
+        for (int k : {1, 2})
+            for (bool closed : {true, false}) {
+                CAPTURE(instance);
+                CAPTURE(k);
+                CAPTURE(closed);
+                const auto [count, tour] = brute_force_plan(g, k, closed);
+                if (count < 2) continue;
+                scan::plan_options opt;
+                opt.redundancy = k;
+                const scan::detail::network_problem np = scan::detail::scene_network(g, opt);
+                scan::detail::tour_problem tp;
+                const int n = np.nodes;
+                tp.in_tour.assign(n, 1);
+                tp.depot = !closed;
+                tp.max_chosen = count - static_cast<int>(g.fixed.size());
+                for (int a = 0; a < n; ++a)
+                    for (int b = a + 1; b < n; ++b) tp.edges.push_back({a, b, g.routes(a, b), 0.0, closed && count == 2 ? 2.0 : 1.0});
+                if (tp.depot)
+                    for (int a = 0; a < n; ++a) tp.edges.push_back({a, n, 0.0, 0.0, 1.0});
+                // The start: TwoStep's plan (the fewest standpoints, its own shortest route), as OneStep starts.
+                scan::plan_options two;
+                two.redundancy = k;
+                two.closed_tour = closed;
+                const scan::plan start = scan::solve_plan(g, two);
+                REQUIRE(static_cast<int>(start.standpoints.size()) == count);
+                shorter += start.tour_length > tour + 1e-6; // the core search must find other standpoints
+                std::vector<int> cycle = start.standpoints;
+                if (tp.depot) cycle.insert(cycle.begin(), n);
+                for (int rounds : {0, 60}) { // without cut rounds the root is weak and the final check adds edges
+                    CAPTURE(rounds);
+                    scan::detail::tour_core_options co;
+                    co.neighbours = 1;
+                    co.price_batch = 2;
+                    co.root_rounds = rounds;
+                    scan::detail::tour_core_report rep;
+                    const scan::detail::level_result r = scan::detail::solve_tour_level_on_core(np, tp, cycle, {}, co, &rep);
+                    REQUIRE(r.status == termination::optimal);
+                    CHECK(r.objective == doctest::Approx(tour));
+                    CHECK(r.bound == doctest::Approx(tour));
+                    CHECK(r.root_bound <= tour + 1e-6);
+                    CHECK(static_cast<int>(r.chosen.size()) == count);
+                    priced += rep.priced;
+                    passes += rep.passes;
+                    scan::detail::level_options one_node;
+                    one_node.lim.node_limit = 1;
+                    const scan::detail::level_result s = scan::detail::solve_tour_level_on_core(np, tp, cycle, one_node, co);
+                    CHECK(s.bound <= tour + 1e-6);
+                    if (s.status != termination::optimal) ++stopped;
+                }
+                // Shores: at a random fractional point of the full edge set, each cut's
+                // coefficient on every edge column is the one its shore gives.
+                const scan::detail::tour_model tm = scan::detail::build_tour_level(np, tp);
+                graph::rooted_subtour_cuts rooted = scan::detail::tour_level_cuts(np, tp, tm);
+                graph::connectivity_separator subtour(static_cast<int>(tm.tour_var.size()), tm.local_edges,
+                                                      columns_of(tm.tour_var), columns_of(tm.y), 2);
+                std::vector<graph::edge_cut_shore> shores;
+                rooted.record_shores(&shores);
+                subtour.record_shores(&shores);
+                std::uniform_real_distribution<double> unit(0.0, 1.0);
+                std::vector<double> x(static_cast<std::size_t>(tm.m.num_vars()), 0.0);
+                for (std::size_t e = 0; e < tm.y.size(); ++e) {
+                    const double ye = unit(rng) < 0.2 ? unit(rng) : 0.0;
+                    x[tm.y[e].index()] = ye;
+                    x[tm.tour_var[tm.local_edges[e].first].index()] += ye / 2;
+                    x[tm.tour_var[tm.local_edges[e].second].index()] += ye / 2;
+                }
+                mip::cut_sink sink;
+                rooted.separate(mip::separation_point{x, false, 0}, sink);
+                subtour.separate(mip::separation_point{x, false, 0}, sink);
+                REQUIRE(shores.size() == sink.size());
+                for (std::size_t i = 0; i < sink.size(); ++i) {
+                    std::map<int, double> coef;
+                    for (std::size_t t = 0; t < sink.cuts()[i].index.size(); ++t) coef[sink.cuts()[i].index[t]] += sink.cuts()[i].value[t];
+                    for (std::size_t e = 0; e < tm.y.size(); ++e) {
+                        const auto [a, b] = tm.local_edges[e];
+                        const auto it = coef.find(tm.y[e].index());
+                        CHECK((it == coef.end() ? 0.0 : it->second) == shores[i].coefficient(a, b));
+                        ++shores_checked;
+                    }
+                }
+            }
+    }
+    MESSAGE("tour core: " << shorter << " optima shorter than the start; " << priced << " edges priced in over " << passes << " passes; " << stopped
+                          << " one-node searches stopped; " << shores_checked << " shore coefficients checked");
+    CHECK(shorter > 0);
+    CHECK(priced > 0);
+    CHECK(passes > 0);
+    CHECK(shores_checked > 0);
+}

@@ -6,6 +6,7 @@
 #include "../mip/cut.hpp"
 #include "../mip/separator.hpp"
 #include "algorithms.hpp"
+#include "edge_cut_shore.hpp"
 #include "detail/cut_rows.hpp"
 
 #include <algorithm>
@@ -72,6 +73,11 @@ public:
     void set_max_flows_per_call(int m) { max_flows_ = m; }
     int max_cuts_per_call() const { return max_cuts_; }
     void set_max_cuts_per_call(int m) { max_cuts_ = m; }
+
+    /// With a log, every cut added also appends its shore S there (crossing
+    /// form, in the order of the sink), so that edges priced in later get
+    /// their coefficients.
+    void record_shores(std::vector<edge_cut_shore>* log) { shores_ = log; }
 
     bool check(std::span<const double> x) const {
         detail::check_point(x.size(), max_col_, "graph::connectivity_separator");
@@ -162,7 +168,12 @@ private:
         mip::cut c = cut_for(S, i, j);
         if (c.violation(x) <= tol_.cut_violation) return false;
         sink.add(std::move(c));
+        record(S);
         return true;
+    }
+
+    void record(std::span<const int> S) const {
+        if (shores_) shores_->push_back({detail::membership(n_, S, "graph::connectivity_separator"), true});
     }
 
     /// Counts (and with a sink, adds) violated cuts at an integral point.
@@ -185,7 +196,10 @@ private:
             const auto j = std::find_if(chosen.begin(), chosen.end(), [&](int v) { return comp_of[v] != c; });
             if (j == chosen.end()) break; // every chosen node in this one component
             ++found;
-            if (sink) sink->add(cut_for(comps[c], i, *j));
+            if (sink) {
+                sink->add(cut_for(comps[c], i, *j));
+                record(comps[c]);
+            }
         }
         if (found > 0 || k_ == 1) return found;
         const int r = chosen.front();
@@ -195,6 +209,7 @@ private:
             ++found;
             if (!sink) return found;
             sink->add(cut_for(c.side, r, chosen[t]));
+            record(c.side);
         }
         return found;
     }
@@ -209,6 +224,7 @@ private:
     int max_col_ = -1;
     int max_flows_ = 64;
     int max_cuts_ = 16;
+    std::vector<edge_cut_shore>* shores_ = nullptr;
 };
 
 static_assert(mip::constraint_family<connectivity_separator> && mip::cut_separator<connectivity_separator>);

@@ -4,6 +4,7 @@
 
 #include "../core/tolerances.hpp"
 #include "algorithms.hpp"
+#include "edge_cut_shore.hpp"
 #include "../mip/separator.hpp"
 
 #include <algorithm>
@@ -48,6 +49,10 @@ public:
     void set_root_limits(int row_sources, int row_flows, int row_cuts, int rooted_flows) {
         row_sources_ = row_sources, row_flows_ = row_flows, row_cuts_ = row_cuts, rooted_flows_ = rooted_flows;
     }
+
+    /// With a log, every cut added also appends its shore there (in the order
+    /// of the sink), so that edges priced in later get their coefficients.
+    void record_shores(std::vector<edge_cut_shore>* log) { shores_ = log; }
 
     void separate(const mip::separation_point& p, mip::cut_sink& sink) {
         if (roots_.empty() || k_ < 2) return;
@@ -122,6 +127,11 @@ private:
         }
         cut.lower = -lp::inf;
         cut.upper = upper;
+        if (shores_) {
+            std::vector<char> in(static_cast<std::size_t>(k_));
+            for (int v = 0; v < k_; ++v) in[v] = in_t(v) ? 1 : 0;
+            shores_->push_back({std::move(in), false});
+        }
         return cut;
     }
 
@@ -165,6 +175,7 @@ private:
     std::vector<int> node_cols_, edge_cols_;
     std::vector<std::vector<int>> roots_;
     tolerances tol_;
+    std::vector<edge_cut_shore>* shores_ = nullptr;
 };
 
 static_assert(mip::cut_separator<rooted_subtour_cuts> && !mip::constraint_family<rooted_subtour_cuts>);

@@ -6,6 +6,7 @@
 #include "detail/planning_kit.hpp"
 #include "detail/plan_status.hpp"
 #include "detail/tour_bounds.hpp"
+#include "detail/tour_core.hpp"
 #include "detail/tour_level.hpp"
 #include "plan.hpp"
 #include "plan_options.hpp"
@@ -125,7 +126,9 @@ inline plan solve_one_step(const geometry::scene_geometry& g, const plan_options
         for (int a = 0; a < n; ++a) tp.edges.push_back({a, n, 0.0, 0.0, 1.0});
     std::vector<int> cycle = first.standpoints;
     if (tp.depot) cycle.insert(cycle.begin(), n);
-    const detail::level_result r = detail::solve_tour_level(np, tp, cycle, {opt.lim, opt.log, opt.seed});
+    // The default formulation solves on a core of the edges, the others priced in (detail::tour_core).
+    const detail::level_result r = np.paper ? detail::solve_tour_level(np, tp, cycle, {opt.lim, opt.log, opt.seed})
+                                            : detail::solve_tour_level_on_core(np, tp, cycle, {opt.lim, opt.log, opt.seed});
     out.nodes += r.nodes;
     out.tour_search.ran = true;
     out.tour_search.root_bound = r.root_bound;

@@ -93,6 +93,7 @@ struct tour_model {
     std::vector<var> tour_var;                ///< per tour node: its x (or the depot's) variable
     std::vector<var> y;                       ///< per tour edge: times the tour uses it
     std::vector<std::pair<int, int>> local_edges; ///< per tour edge: its tour-node ends
+    std::vector<constraint> degree;           ///< per tour node: y(delta(v)) - 2 x_v = 0
 };
 
 /// Builds the tour level: the covering part (add_network), the count row
@@ -126,7 +127,7 @@ inline tour_model build_tour_level(const network_problem& np, const tour_problem
         degree[tm.local_edges.back().second] += y;
         length.add(y, te.cost);
     }
-    for (int v = 0; v < k; ++v) md.add_constraint(std::move(degree[v]), 0.0, 0.0);
+    for (int v = 0; v < k; ++v) tm.degree.push_back(md.add_constraint(std::move(degree[v]), 0.0, 0.0));
     md.set_objective(std::move(length).finish());
     return tm;
 }
@@ -163,6 +164,51 @@ inline graph::rooted_subtour_cuts tour_level_cuts(const network_problem& np, con
     return rooted;
 }
 
+/// The MIP start of the tour level: the cycle `start_cycle` (tour nodes in
+/// order, the depot as np.nodes) through its nodes and the fixed ones.
+inline void set_tour_start(const network_problem& np, const tour_problem& tp, tour_model& tm,
+                           const std::vector<int>& start_cycle) {
+    const int m = np.nodes;
+    std::vector<double> s(static_cast<std::size_t>(tm.m.num_vars()), 0.0);
+    std::vector<int> chosen;
+    for (int v : start_cycle)
+        if (v < m) chosen.push_back(v);
+    for (int v = 0; v < m; ++v)
+        if (!np.fixed.empty() && np.fixed[v] && std::find(chosen.begin(), chosen.end(), v) == chosen.end())
+            chosen.push_back(v);
+    std::sort(chosen.begin(), chosen.end());
+    start_network(s, np, tm.network, chosen);
+    if (tp.depot) s[tm.tour_var[tm.tour_id[m]].index()] = 1.0;
+    const std::vector<double> ye = cycle_edge_values(tp.edges, start_cycle);
+    for (std::size_t e = 0; e < ye.size(); ++e) s[tm.y[e].index()] = ye[e];
+    tm.m.set_start(s);
+}
+
+/// The visiting order of a tour-level solution (node ids, the depot as
+/// np.nodes): from the depot, or else from the first chosen tour node.
+inline void set_tour_order(level_result& r, const solution& sol, const network_problem& np, const tour_problem& tp,
+                           const tour_model& tm) {
+    if (!r.has_solution) return;
+    const int m = np.nodes;
+    const int k = static_cast<int>(tm.tour_var.size());
+    const std::span<const double> x = sol.values();
+    std::vector<double> ye(tp.edges.size());
+    for (std::size_t e = 0; e < tp.edges.size(); ++e) ye[e] = x[tm.y[e].index()];
+    int first = -1;
+    for (int v = 0; v < k && first < 0; ++v)
+        if (x[tm.tour_var[v].index()] > 0.5) first = v;
+    if (tp.depot) first = tm.tour_id[m];
+    std::vector<int> back(k);
+    for (int v = 0; v <= m; ++v)
+        if (tm.tour_id[v] >= 0) back[tm.tour_id[v]] = v;
+    // Map the local edges back to node ids for the walk.
+    std::vector<tour_edge> in_tour_ids = tp.edges;
+    for (std::size_t e = 0; e < in_tour_ids.size(); ++e)
+        in_tour_ids[e].a = tm.local_edges[e].first, in_tour_ids[e].b = tm.local_edges[e].second;
+    if (first >= 0)
+        for (int v : walk_tour(k, in_tour_ids, ye, first)) r.order.push_back(back[v]);
+}
+
 /// Tour level: min tour cost over the network problem with the tour
 /// problem's degree rows and edges; generalized subtour cuts y(delta(S)) >=
 /// 2 (x_i + x_j - 1) by max-flow (the paper formulation: only at integral
@@ -178,10 +224,8 @@ inline level_result solve_tour_level(const network_problem& np, const tour_probl
     }
     tour_model tm = build_tour_level(np, tp);
     const network_vars& c = tm.network;
-    const std::vector<int>& tour_id = tm.tour_id;
     const std::vector<std::pair<int, int>>& local_edges = tm.local_edges;
     const std::vector<int> tour_col = columns_of(tm.tour_var), y = columns_of(tm.y);
-    const int m = np.nodes;
     const int k = static_cast<int>(tour_col.size());
     solve_options so = solve_options_for(o);
     network_separators seps(np, c);
@@ -195,40 +239,10 @@ inline level_result solve_tour_level(const network_problem& np, const tour_probl
         so.add_separator(tour);
         so.add_separator(rooted);
     }
-    if (!start_cycle.empty()) {
-        std::vector<double> s(static_cast<std::size_t>(tm.m.num_vars()), 0.0);
-        std::vector<int> chosen;
-        for (int v : start_cycle)
-            if (v < m) chosen.push_back(v);
-        for (int v = 0; v < m; ++v)
-            if (!np.fixed.empty() && np.fixed[v] && std::find(chosen.begin(), chosen.end(), v) == chosen.end())
-                chosen.push_back(v);
-        std::sort(chosen.begin(), chosen.end());
-        start_network(s, np, c, chosen);
-        if (tp.depot) s[tour_col[tour_id[m]]] = 1.0;
-        const std::vector<double> ye = cycle_edge_values(tp.edges, start_cycle);
-        for (std::size_t e = 0; e < ye.size(); ++e) s[y[e]] = ye[e];
-        tm.m.set_start(s);
-    }
+    if (!start_cycle.empty()) set_tour_start(np, tp, tm, start_cycle);
     const solution sol = solve(tm.m, so);
     level_result r = level_result_of(sol, c);
-    if (r.has_solution) {
-        const std::span<const double> x = sol.values();
-        std::vector<double> ye(tp.edges.size());
-        for (std::size_t e = 0; e < tp.edges.size(); ++e) ye[e] = x[y[e]];
-        int first = -1;
-        for (int v = 0; v < k && first < 0; ++v)
-            if (x[tour_col[v]] > 0.5) first = v;
-        if (tp.depot) first = tour_id[m];
-        std::vector<int> back(k);
-        for (int v = 0; v <= m; ++v)
-            if (tour_id[v] >= 0) back[tour_id[v]] = v;
-        // Map the local edges back to node ids for the walk.
-        std::vector<tour_edge> in_tour_ids = tp.edges;
-        for (std::size_t e = 0; e < in_tour_ids.size(); ++e) in_tour_ids[e].a = local_edges[e].first, in_tour_ids[e].b = local_edges[e].second;
-        if (first >= 0)
-            for (int v : walk_tour(k, in_tour_ids, ye, first)) r.order.push_back(back[v]);
-    }
+    set_tour_order(r, sol, np, tp, tm);
     return r;
 }
 

@@ -1,0 +1,241 @@
+// The tour level on a core of its edges (OneStep's level 2): each node's cheapest
+// edges in the LP, the others priced in by reduced cost at the root, a final check proves the core's optimum.
+#pragma once
+
+#include "../../graph/edge_cut_shore.hpp"
+#include "../../model/cuts.hpp"
+#include "../../model/incremental_lp.hpp"
+#include "tour_level.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace scanplan::scan::detail {
+
+/// How the core starts and grows.
+struct tour_core_options {
+    int neighbours = 10;     ///< each tour node's cheapest free edges start in the core
+    int price_batch = 500;   ///< most edges priced in per pricing round
+    int root_rounds = 60;    ///< cut rounds of the root LP between pricing rounds, at most
+};
+
+/// What the core solve did, for the log and the bench.
+struct tour_core_report {
+    long core_edges = 0;   ///< edges in the last pass's model
+    long priced = 0;       ///< edges priced in at the roots
+    int passes = 0;        ///< models solved (a pass adds the edges the final check asks for)
+};
+
+/// The edges of `tp` that start in the core: every edge with y fixed above 0,
+/// the edges of the start cycle, every depot edge, and each node's
+/// `neighbours` cheapest free edges.
+inline std::vector<char> initial_tour_core(const network_problem& np, const tour_problem& tp,
+                                           const std::vector<int>& start_cycle, int neighbours) {
+    const int m = np.nodes;
+    std::vector<char> in(tp.edges.size(), 0);
+    std::vector<std::vector<int>> at(static_cast<std::size_t>(m) + 1);
+    std::map<std::pair<int, int>, int> index;
+    for (std::size_t e = 0; e < tp.edges.size(); ++e) {
+        const tour_edge& te = tp.edges[e];
+        if (te.lower > 0.0 || te.a == m || te.b == m) in[e] = 1;
+        at[te.a].push_back(static_cast<int>(e));
+        at[te.b].push_back(static_cast<int>(e));
+        index.emplace(std::make_pair(std::min(te.a, te.b), std::max(te.a, te.b)), static_cast<int>(e));
+    }
+    for (std::size_t i = 0; i + 1 < start_cycle.size() + (start_cycle.size() > 2 ? 1 : 0); ++i) {
+        const int a = start_cycle[i], b = start_cycle[(i + 1) % start_cycle.size()];
+        if (auto it = index.find({std::min(a, b), std::max(a, b)}); it != index.end()) in[it->second] = 1;
+    }
+    for (int v = 0; v < m; ++v) {
+        std::vector<int>& es = at[v];
+        const auto k = static_cast<std::ptrdiff_t>(std::min<std::size_t>(static_cast<std::size_t>(neighbours), es.size()));
+        std::partial_sort(es.begin(), es.begin() + k, es.end(),
+                          [&](int a, int b) { return tp.edges[a].cost < tp.edges[b].cost; });
+        for (std::ptrdiff_t t = 0; t < k; ++t) in[es[t]] = 1;
+    }
+    return in;
+}
+
+/// The tour level as solve_tour_level solves it (default formulation), on a
+/// core of the edges. Each pass: the model over the core's edges; its root
+/// LP with the tour cuts (generalized subtour, rooted and covering-tour cuts,
+/// whose shores are kept) and pricing: an edge e outside the core with
+/// reduced cost rc_e = c_e - pi(deg a) - pi(deg b) - sum_k pi_k a_k(e) < 0
+/// (a_k(e) read off cut k's shore) joins the model as a column, until the LP
+/// has no violated cut of the round limit and no negative reduced cost. Its
+/// value `root` then bounds the LP over every edge, and every plan whose tour
+/// uses an edge e left out costs at least root + rc_e (the duals are feasible
+/// for the whole LP). Branch-and-cut on the core follows; an optimum z of the
+/// core is optimal when no edge left out has root + rc_e < z, else those
+/// edges join the core and the next pass starts. A search stopped by a limit
+/// reports min(core bound, root + least rc_e outside), a bound on every plan.
+inline level_result solve_tour_level_on_core(const network_problem& np, const tour_problem& tp,
+                                             const std::vector<int>& start_cycle, const level_options& o,
+                                             const tour_core_options& co = {}, tour_core_report* report = nullptr) {
+    level_result out;
+    if (o.lim.time.stop_requested()) {
+        out.status = termination::interrupted;
+        return out;
+    }
+    tour_core_report rep;
+    int neighbours = co.neighbours;
+    std::vector<char> in_core = initial_tour_core(np, tp, start_cycle, neighbours);
+    for (;;) {
+        ++rep.passes;
+        tour_problem core = tp;
+        core.edges.clear();
+        std::vector<int> outside; // tp.edges indices not in the model
+        for (std::size_t e = 0; e < tp.edges.size(); ++e)
+            if (in_core[e]) core.edges.push_back(tp.edges[e]);
+            else outside.push_back(static_cast<int>(e));
+        tour_model tm = build_tour_level(np, core);
+        const int k = static_cast<int>(tm.tour_var.size());
+        const std::vector<int> tour_col = columns_of(tm.tour_var);
+
+        // --- root: cut rounds and pricing on the live LP --------------------------------
+        incremental_lp lp(tm.m);
+        lp.options().lim.time = o.lim.time;
+        std::vector<constraint> cut_rows;
+        std::vector<graph::edge_cut_shore> shores; // shores[i]: the edge part of cut_rows[i]
+        double root = -lp::inf;
+        termination lp_status = termination::optimal;
+        std::vector<double> rc_outside; // per `outside` entry, from the final root duals
+        auto reduced_costs = [&]() {
+            std::vector<double> pi_deg(static_cast<std::size_t>(k)), pi_cut;
+            std::vector<int> live; // cut rows with a nonzero dual
+            for (int v = 0; v < k; ++v) pi_deg[v] = lp.dual(tm.degree[v]);
+            for (std::size_t i = 0; i < cut_rows.size(); ++i) {
+                const double pi = lp.dual(cut_rows[i]);
+                if (pi != 0.0) live.push_back(static_cast<int>(i)), pi_cut.push_back(pi);
+            }
+            std::vector<double> rc(outside.size());
+            for (std::size_t t = 0; t < outside.size(); ++t) {
+                const tour_edge& te = tp.edges[outside[t]];
+                const int a = tm.tour_id[te.a], b = tm.tour_id[te.b];
+                double r = te.cost - pi_deg[a] - pi_deg[b];
+                for (std::size_t j = 0; j < live.size(); ++j) r -= pi_cut[j] * shores[live[j]].coefficient(a, b);
+                rc[t] = r;
+            }
+            return rc;
+        };
+        for (;;) {
+            double last = -lp::inf;
+            int stall = 0;
+            for (int round = 0; round < co.root_rounds; ++round) {
+                lp_status = lp.solve();
+                if (lp_status != termination::optimal) break;
+                const double z = lp.objective_value();
+                stall = z - last <= 1e-4 * std::max(1.0, std::abs(z)) ? stall + 1 : 0;
+                last = z;
+                if (stall >= 3) break;
+                graph::connectivity_separator tour(k, tm.local_edges, tour_col, columns_of(tm.y), 2);
+                graph::rooted_subtour_cuts rooted = tour_level_cuts(np, core, tm);
+                std::vector<graph::edge_cut_shore> found;
+                tour.record_shores(&found);
+                rooted.record_shores(&found);
+                mip::cut_sink sink;
+                const mip::separation_point p{lp.values(), false, 0};
+                tour.separate(p, sink);
+                rooted.separate(p, sink);
+                if (sink.size() != found.size())
+                    throw invalid_argument("scan.tour_core", "a tour cut without its shore (internal error)");
+                if (sink.empty()) break;
+                for (std::size_t i = 0; i < sink.size(); ++i) {
+                    cut_rows.push_back(lp.add_constraint(to_constraint(tm.m, sink.cuts()[i])));
+                    shores.push_back(std::move(found[i]));
+                }
+            }
+            if (lp_status == termination::optimal && lp.status() != termination::optimal) lp_status = lp.solve();
+            if (lp_status != termination::optimal) break;
+            root = lp.objective_value();
+            rc_outside = reduced_costs();
+            std::vector<std::pair<double, int>> negative; // (rc, position in outside)
+            for (std::size_t t = 0; t < outside.size(); ++t)
+                if (rc_outside[t] < -1e-9 * std::max(1.0, tp.edges[outside[t]].cost)) negative.push_back({rc_outside[t], static_cast<int>(t)});
+            if (negative.empty()) break;
+            std::sort(negative.begin(), negative.end());
+            if (static_cast<int>(negative.size()) > co.price_batch) negative.resize(co.price_batch);
+            std::vector<char> taken(outside.size(), 0);
+            std::vector<column_entry> column;
+            for (const auto& [rc, t] : negative) {
+                const tour_edge& te = tp.edges[outside[t]];
+                const int a = tm.tour_id[te.a], b = tm.tour_id[te.b];
+                column.assign({{tm.degree[a], 1.0}, {tm.degree[b], 1.0}});
+                for (std::size_t i = 0; i < shores.size(); ++i)
+                    if (const double coef = shores[i].coefficient(a, b); coef != 0.0) column.push_back({cut_rows[i], coef});
+                tm.y.push_back(lp.add_var(te.lower, te.upper, var_type::integer, te.cost, column));
+                tm.local_edges.emplace_back(a, b);
+                core.edges.push_back(te);
+                in_core[outside[t]] = 1;
+                taken[t] = 1;
+                ++rep.priced;
+            }
+            std::vector<int> still;
+            for (std::size_t t = 0; t < outside.size(); ++t)
+                if (!taken[t]) still.push_back(outside[t]);
+            outside = std::move(still);
+        }
+        rep.core_edges = static_cast<long>(core.edges.size());
+        if (lp_status == termination::infeasible && !outside.empty()) {
+            // No plan on these edges (no pricing without duals): twice the neighbours, and again.
+            neighbours *= 2;
+            const std::vector<char> more = initial_tour_core(np, tp, start_cycle, neighbours);
+            for (std::size_t e = 0; e < in_core.size(); ++e) in_core[e] = in_core[e] || more[e];
+            continue;
+        }
+        if (lp_status != termination::optimal) { // a limit, a proof of infeasibility, or a numerical failure
+            out.status = is_limit(lp_status) || lp_status == termination::infeasible ? lp_status : termination::numerical_error;
+            break;
+        }
+        double least_outside = lp::inf; // root + rc_e over the edges left out
+        for (double rc : rc_outside) least_outside = std::min(least_outside, root + rc);
+        if (o.log.enabled(log_level::info))
+            o.log(log_level::info, "tour core: pass " + std::to_string(rep.passes) + ", " + std::to_string(core.edges.size()) +
+                                       " of " + std::to_string(tp.edges.size()) + " edges (" + std::to_string(rep.priced) +
+                                       " priced in), root LP over every edge " + std::to_string(root) + ", " +
+                                       std::to_string(cut_rows.size()) + " cuts");
+
+        // --- branch-and-cut on the core --------------------------------------------------
+        solve_options so = solve_options_for(o);
+        network_separators seps(np, tm.network);
+        seps.attach(so);
+        graph::connectivity_separator tour(k, tm.local_edges, tour_col, columns_of(tm.y), 2);
+        graph::rooted_subtour_cuts rooted = tour_level_cuts(np, core, tm);
+        so.add_separator(tour);
+        so.add_separator(rooted);
+        if (!start_cycle.empty()) set_tour_start(np, core, tm, start_cycle);
+        const solution sol = solve(tm.m, so);
+        out = level_result_of(sol, tm.network);
+        set_tour_order(out, sol, np, core, tm);
+        // The core's root bound holds for plans inside the core; root + rc_e for the others.
+        out.root_bound = std::max(root, std::min(out.root_bound > 0.0 ? out.root_bound : root, least_outside));
+        const double z = out.objective;
+        if (out.status == termination::optimal) {
+            const double target = z - 1e-6 * std::max(1.0, std::abs(z));
+            std::vector<int> needed;
+            for (std::size_t t = 0; t < outside.size(); ++t)
+                if (root + rc_outside[t] < target) needed.push_back(outside[t]);
+            if (needed.empty()) break; // no edge left out is in a better plan
+            if (o.lim.time.exhausted()) { // no time for another pass: the core's optimum is not proven
+                out.status = termination::time_limit;
+                out.bound = std::min(z, least_outside);
+                break;
+            }
+            o.log(log_level::info, "tour core: " + std::to_string(needed.size()) +
+                                       " edges left out could shorten the tour; adding them and solving again");
+            for (int e : needed) in_core[e] = 1;
+            continue;
+        }
+        out.bound = std::min(out.bound, least_outside);
+        break;
+    }
+    if (report) *report = rep;
+    return out;
+}
+
+} // namespace scanplan::scan::detail
