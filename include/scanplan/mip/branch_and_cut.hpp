@@ -11,6 +11,7 @@
 #include "cut_loop.hpp"
 #include "cut_pool.hpp"
 #include "detail/gomory.hpp"
+#include "detail/knapsack_cover.hpp"
 #include "detail/node_queue.hpp"
 #include "detail/search_node.hpp"
 #include "heuristics.hpp"
@@ -80,6 +81,7 @@ public:
         is_int_.assign(n_, 0);
         for (int j = 0; j < n_; ++j) is_int_[j] = prob_.col_kind[j] == lp::var_kind::integer;
         domain_ = node_domain(prob_, is_int_, opt_.tol.integrality);
+        knapsacks_ = knapsack_separator(prob_, is_int_, opt_.tol.integrality);
         locks_ = compute_locks(prob_);
         integral_objective_ = has_integral_objective(prob_, is_int_);
         pseudocosts_ = pseudocost_table(n_);
@@ -157,6 +159,18 @@ private:
         // With an integral objective, values differ by whole numbers: prune anything not 1 better.
         if (integral_objective_) return incumbent_value_ - 1.0 + std::max(tol, opt_.tol.integrality);
         return incumbent_value_ - tol;
+    }
+    /// The knapsacks of the rows over the problem's bounds (integer columns rounded inwards as in
+    /// node_domain): global, so their cover cuts are valid at every node.
+    static detail::knapsack_cover_separator knapsack_separator(const lp::lp_problem& p, const std::vector<char>& is_int,
+                                                               double integrality_tol) {
+        std::vector<double> lo = p.col_lower, up = p.col_upper;
+        for (std::size_t j = 0; j < lo.size(); ++j)
+            if (is_int[j]) {
+                lo[j] = std::ceil(lo[j] - integrality_tol);
+                up[j] = std::floor(up[j] + integrality_tol);
+            }
+        return detail::knapsack_cover_separator(p, lo, up, is_int);
     }
     bool is_integral_value(double v) const { return std::abs(v - std::round(v)) <= opt_.tol.integrality; }
 
@@ -431,6 +445,7 @@ private:
     separation separation_;
     std::vector<heuristic> heuristics_;
     cut_pool pool_;
+    detail::knapsack_cover_separator knapsacks_;
     pseudocost_table pseudocosts_;
 
     detail::node_queue<node> queue_;
@@ -450,7 +465,7 @@ private:
     termination status_ = termination::not_solved;
     mip_statistics stats_{};
     search_log log_;
-    cut_loop<Lp> cut_loop_{opt_, is_int_, pool_, separation_, stats_}; ///< after the members it references
+    cut_loop<Lp> cut_loop_{opt_, is_int_, pool_, separation_, knapsacks_, stats_}; ///< after the members it references
 };
 
 } // namespace scanplan::mip

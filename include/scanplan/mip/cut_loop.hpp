@@ -1,5 +1,5 @@
 // The cut loop of one node: solve the LP, enforce lazy constraints at integral
-// points, separate cuts (and Gomory cuts at the root) at fractional ones, until nothing is added.
+// points, separate cuts (and Gomory and knapsack cover cuts at the root) at fractional ones, until nothing is added.
 #pragma once
 
 #include "../core/error.hpp"
@@ -8,6 +8,7 @@
 #include "cut_admission.hpp"
 #include "cut_pool.hpp"
 #include "detail/gomory.hpp"
+#include "detail/knapsack_cover.hpp"
 #include "options.hpp"
 #include "separation.hpp"
 
@@ -30,8 +31,8 @@ template <class Lp>
 class cut_loop {
 public:
     cut_loop(const mip_options& opt, const std::vector<char>& is_int, cut_pool& pool, separation& sep,
-             mip_statistics& stats)
-        : opt_(opt), is_int_(is_int), pool_(pool), sep_(sep), stats_(stats) {}
+             const detail::knapsack_cover_separator& knapsacks, mip_statistics& stats)
+        : opt_(opt), is_int_(is_int), pool_(pool), sep_(sep), knapsacks_(knapsacks), stats_(stats) {}
 
     /// Solves the LP at the current bounds with separation rounds (opt.root_cut_rounds at depth 0,
     /// opt.node_cut_rounds elsewhere, fewer on tailing off). Stops early once the LP reaches
@@ -68,6 +69,7 @@ public:
                 sep_.separate(pt.x, depth, sink);
                 added += admit(lp, sink, pt.x, false);
                 if (depth == 0 && opt_.gomory_cuts && added == 0) added += gomory_round(lp, pt.x);
+                if (depth == 0 && opt_.knapsack_cuts) added += knapsack_round(lp, pt.x); // reads x only, not the tableau
                 ++rounds;
                 if (depth == 0 && opt_.log.enabled(log_level::detail)) {
                     char buf[160];
@@ -122,11 +124,20 @@ private:
         stats_.gomory += stats_.cuts - before;
         return added;
     }
+    int knapsack_round(Lp& lp, const std::vector<double>& x) {
+        cut_sink sink;
+        for (auto& c : knapsacks_.separate(x, opt_.knapsack_per_round)) sink.add(std::move(c));
+        const std::int64_t before = stats_.cuts;
+        const int added = admit(lp, sink, x, false);
+        stats_.knapsack_covers += stats_.cuts - before;
+        return added;
+    }
 
     const mip_options& opt_;
     const std::vector<char>& is_int_;
     cut_pool& pool_;
     separation& sep_;
+    const detail::knapsack_cover_separator& knapsacks_;
     mip_statistics& stats_;
     bool empty_infeasible_ = false;
 };
