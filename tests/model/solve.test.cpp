@@ -133,10 +133,12 @@ TEST_CASE("solve_options: separators added at run time and heuristics; the same 
     CHECK(s.objective_value() == doctest::Approx(5.0)); // as solve(k.m, {}, pick) above
     CHECK(s.gap() == doctest::Approx(0.0));
 
-    // The options' heuristics reach the search (the root LP is fractional: c = a = 1, b = 2/3);
-    // an infeasible proposal (b + d weighs 7 > 5) does not disturb the optimum.
+    // The options' heuristics reach the search (the root LP is fractional: c = a = 1, b = 2/3, with
+    // no cuts: a knapsack cover cut alone makes it integral); an infeasible proposal (b + d weighs
+    // 7 > 5) does not disturb the optimum.
     solve_options plain;
     plain.mip.gomory_cuts = false;
+    plain.mip.knapsack_cuts = false;
     int calls = 0;
     plain.add_heuristic([&](const mip::heuristic_context&, std::vector<std::vector<double>>& out) {
         ++calls;

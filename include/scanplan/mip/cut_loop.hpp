@@ -1,5 +1,5 @@
 // The cut loop of one node: solve the LP, enforce lazy constraints at integral
-// points, separate cuts (and Gomory and knapsack cover cuts at the root) at fractional ones, until nothing is added.
+// points, separate cuts (Gomory cuts at the root, knapsack covers) at fractional ones, until nothing is added.
 #pragma once
 
 #include "../core/error.hpp"
@@ -69,7 +69,9 @@ public:
                 sep_.separate(pt.x, depth, sink);
                 added += admit(lp, sink, pt.x, false);
                 if (depth == 0 && opt_.gomory_cuts && added == 0) added += gomory_round(lp, pt.x);
-                if (depth == 0 && opt_.knapsack_cuts) added += knapsack_round(lp, pt.x); // reads x only, not the tableau
+                // Cuts below the root stay in the LP (only the root drops slack rows): a budget keeps it small.
+                if (opt_.knapsack_cuts && (depth == 0 || stats_.knapsack_tree < opt_.knapsack_tree_cuts))
+                    added += knapsack_round(lp, pt.x, depth); // reads x only, not the tableau
                 ++rounds;
                 if (depth == 0 && opt_.log.enabled(log_level::detail)) {
                     char buf[160];
@@ -124,12 +126,13 @@ private:
         stats_.gomory += stats_.cuts - before;
         return added;
     }
-    int knapsack_round(Lp& lp, const std::vector<double>& x) {
+    int knapsack_round(Lp& lp, const std::vector<double>& x, int depth) {
         cut_sink sink;
         for (auto& c : knapsacks_.separate(x, opt_.knapsack_per_round)) sink.add(std::move(c));
         const std::int64_t before = stats_.cuts;
         const int added = admit(lp, sink, x, false);
         stats_.knapsack_covers += stats_.cuts - before;
+        if (depth > 0) stats_.knapsack_tree += stats_.cuts - before;
         return added;
     }
 

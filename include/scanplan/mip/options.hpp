@@ -25,8 +25,9 @@ struct mip_options {
     double tailing_off_gain = 1e-4;  ///< relative bound gain that counts as progress
     bool gomory_cuts = true;         ///< Gomory mixed-integer cuts at the root
     int gomory_per_round = 50;       ///< at most this many Gomory cuts per round
-    bool knapsack_cuts = true;       ///< lifted knapsack cover cuts from the model's rows at the root
+    bool knapsack_cuts = true;       ///< lifted knapsack cover cuts from the model's rows
     int knapsack_per_round = 100;    ///< at most this many knapsack cover cuts per round
+    int knapsack_tree_cuts = 200;    ///< below the root, knapsack rounds stop once this many were added there (0: root only)
 
     int best_estimate_interval = 0; ///< with an incumbent, every k-th node by best estimate (0: only before the first)
     int reliability = 4;             ///< pseudocost observations that make a variable reliable
@@ -46,6 +47,7 @@ struct mip_statistics {
     std::int64_t lazy = 0;          ///< lazy constraint rows added by enforce()
     std::int64_t gomory = 0;          ///< of `cuts`: Gomory mixed-integer cuts
     std::int64_t knapsack_covers = 0; ///< of `cuts`: lifted knapsack cover cuts
+    std::int64_t knapsack_tree = 0;   ///< of `knapsack_covers`: added below the root
     std::int64_t strong_branchings = 0;
     std::int64_t incumbents = 0;
     std::int64_t reduced_cost_fixings = 0;
