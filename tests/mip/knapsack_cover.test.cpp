@@ -1,8 +1,13 @@
 // Tests of mip/detail/knapsack_cover.hpp against brute force: every lifted cover cut holds at every
-// 0/1 point of its row, each lifted coefficient is as large as valid, and the checker catches invalid cuts.
+// 0/1 point of its row, each lifted coefficient is as large as valid, and the checker catches invalid cuts;
+// and the driver with and without them proving MIPLIB 3 optima.
 #include <doctest/doctest.h>
 
+#include <scanplan/io/mps.hpp>
+#include <scanplan/mip.hpp>
 #include <scanplan/mip/detail/knapsack_cover.hpp>
+
+#include "../support/known_answers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -299,6 +304,29 @@ TEST_CASE("rows become knapsacks on both sides, with fixed, continuous and unbou
     CHECK(c->value == std::vector<double>{1, 1, -1});
     CHECK(c->upper == doctest::Approx(1));
     CHECK(c->violation(x) == doctest::Approx(0.3));
+}
+
+TEST_CASE("with and without knapsack cover cuts the driver proves the known MIPLIB 3 optima") {
+    const auto optima = test::known_optima("miplib3/");
+    for (const std::string file : {"miplib3/p0033.mps.gz", "miplib3/lseu.mps.gz", "miplib3/mod008.mps.gz",
+                                   "miplib3/p0282.mps.gz"}) {
+        CAPTURE(file);
+        const lp::lp_problem p = io::read_mps(test::data_path(file));
+        double root_off = 0.0, root_on = 0.0;
+        for (const bool knapsack : {false, true}) {
+            mip::mip_options o;
+            o.knapsack_cuts = knapsack;
+            mip::branch_and_cut<> bc(p, o);
+            REQUIRE(bc.solve() == termination::optimal);
+            CHECK(bc.objective() == doctest::Approx(optima.at(file)));
+            CHECK(bc.bound() == doctest::Approx(bc.objective()));
+            const auto& st = bc.statistics();
+            CHECK((st.knapsack_covers > 0) == knapsack); // these rows are knapsacks: the cuts are found
+            CHECK(st.knapsack_tree <= st.knapsack_covers);
+            (knapsack ? root_on : root_off) = st.root_bound;
+        }
+        MESSAGE("root bound without knapsack cuts ", root_off, ", with ", root_on);
+    }
 }
 
 } // TEST_SUITE
