@@ -21,7 +21,8 @@ namespace scanplan::scan::detail {
 struct tour_core_options {
     int neighbours = 10;     ///< each tour node's cheapest free edges start in the core
     int price_batch = 500;   ///< most edges priced in per pricing round
-    int root_rounds = 60;    ///< cut rounds of the root LP between pricing rounds, at most
+    int root_rounds = 60;    ///< cut rounds of the root LP, at most
+    double root_time_share = 0.5; ///< of the time left, for the root's rounds
 };
 
 /// What the core solve did, for the log and the bench.
@@ -99,7 +100,6 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
 
         // --- root: cut rounds and pricing on the live LP --------------------------------
         incremental_lp lp(tm.m);
-        lp.options().lim.time = o.lim.time;
         std::vector<constraint> cut_rows;
         std::vector<graph::edge_cut_shore> shores; // shores[i]: the edge part of cut_rows[i]
         double root = -lp::inf;
@@ -123,62 +123,70 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
             }
             return rc;
         };
+        // Each round: solve; price in the steps of negative reduced cost; when there
+        // are none, separate; stop when neither adds, the bound stalls or the root's
+        // share of the time is spent.
+        const budget root_time = o.lim.time.share(co.root_time_share);
+        lp.options().lim.time = root_time;
+        double last = -lp::inf;
+        int stall = 0, cut_rounds = 0;
+        bool priced_out = false; // the last LP had no step of negative reduced cost left out
         for (;;) {
-            double last = -lp::inf;
-            int stall = 0;
-            for (int round = 0; round < co.root_rounds; ++round) {
-                lp_status = lp.solve();
-                if (lp_status != termination::optimal) break;
-                const double z = lp.objective_value();
-                stall = z - last <= 1e-4 * std::max(1.0, std::abs(z)) ? stall + 1 : 0;
-                last = z;
-                if (stall >= 3) break;
-                graph::connectivity_separator tour(k, tm.local_edges, tour_col, columns_of(tm.y), 2);
-                graph::rooted_subtour_cuts rooted = tour_level_cuts(np, core, tm);
-                std::vector<graph::edge_cut_shore> found;
-                tour.record_shores(&found);
-                rooted.record_shores(&found);
-                mip::cut_sink sink;
-                const mip::separation_point p{lp.values(), false, 0};
-                tour.separate(p, sink);
-                rooted.separate(p, sink);
-                if (sink.size() != found.size())
-                    throw invalid_argument("scan.tour_core", "a tour cut without its shore (internal error)");
-                if (sink.empty()) break;
-                for (std::size_t i = 0; i < sink.size(); ++i) {
-                    cut_rows.push_back(lp.add_constraint(to_constraint(tm.m, sink.cuts()[i])));
-                    shores.push_back(std::move(found[i]));
-                }
-            }
-            if (lp_status == termination::optimal && lp.status() != termination::optimal) lp_status = lp.solve();
+            lp_status = lp.solve();
             if (lp_status != termination::optimal) break;
             root = lp.objective_value();
             rc_outside = reduced_costs();
             std::vector<std::pair<double, int>> negative; // (rc, position in outside)
             for (std::size_t t = 0; t < outside.size(); ++t)
                 if (rc_outside[t] < -1e-9 * std::max(1.0, tp.edges[outside[t]].cost)) negative.push_back({rc_outside[t], static_cast<int>(t)});
-            if (negative.empty()) break;
-            std::sort(negative.begin(), negative.end());
-            if (static_cast<int>(negative.size()) > co.price_batch) negative.resize(co.price_batch);
-            std::vector<char> taken(outside.size(), 0);
-            std::vector<column_entry> column;
-            for (const auto& [rc, t] : negative) {
-                const tour_edge& te = tp.edges[outside[t]];
-                const int a = tm.tour_id[te.a], b = tm.tour_id[te.b];
-                column.assign({{tm.degree[a], 1.0}, {tm.degree[b], 1.0}});
-                for (std::size_t i = 0; i < shores.size(); ++i)
-                    if (const double coef = shores[i].coefficient(a, b); coef != 0.0) column.push_back({cut_rows[i], coef});
-                tm.y.push_back(lp.add_var(te.lower, te.upper, var_type::integer, te.cost, column));
-                tm.local_edges.emplace_back(a, b);
-                core.edges.push_back(te);
-                in_core[outside[t]] = 1;
-                taken[t] = 1;
-                ++rep.priced;
+            priced_out = negative.empty();
+            if (root_time.exhausted()) break;
+            if (!negative.empty()) {
+                std::sort(negative.begin(), negative.end());
+                if (static_cast<int>(negative.size()) > co.price_batch) negative.resize(co.price_batch);
+                std::vector<char> taken(outside.size(), 0);
+                std::vector<column_entry> column;
+                for (const auto& [rc, t] : negative) {
+                    const tour_edge& te = tp.edges[outside[t]];
+                    const int a = tm.tour_id[te.a], b = tm.tour_id[te.b];
+                    column.assign({{tm.degree[a], 1.0}, {tm.degree[b], 1.0}});
+                    for (std::size_t i = 0; i < shores.size(); ++i)
+                        if (const double coef = shores[i].coefficient(a, b); coef != 0.0) column.push_back({cut_rows[i], coef});
+                    tm.y.push_back(lp.add_var(te.lower, te.upper, var_type::integer, te.cost, column));
+                    tm.local_edges.emplace_back(a, b);
+                    core.edges.push_back(te);
+                    in_core[outside[t]] = 1;
+                    taken[t] = 1;
+                    ++rep.priced;
+                }
+                std::vector<int> still;
+                std::vector<double> rc_still;
+                for (std::size_t t = 0; t < outside.size(); ++t)
+                    if (!taken[t]) still.push_back(outside[t]), rc_still.push_back(rc_outside[t]);
+                outside = std::move(still);
+                rc_outside = std::move(rc_still);
+                continue;
             }
-            std::vector<int> still;
-            for (std::size_t t = 0; t < outside.size(); ++t)
-                if (!taken[t]) still.push_back(outside[t]);
-            outside = std::move(still);
+            stall = root - last <= 1e-4 * std::max(1.0, std::abs(root)) ? stall + 1 : 0;
+            last = root;
+            if (stall >= 3 || cut_rounds >= co.root_rounds) break;
+            ++cut_rounds;
+            graph::connectivity_separator tour(k, tm.local_edges, tour_col, columns_of(tm.y), 2);
+            graph::rooted_subtour_cuts rooted = tour_level_cuts(np, core, tm);
+            std::vector<graph::edge_cut_shore> found;
+            tour.record_shores(&found);
+            rooted.record_shores(&found);
+            mip::cut_sink sink;
+            const mip::separation_point p{lp.values(), false, 0};
+            tour.separate(p, sink);
+            rooted.separate(p, sink);
+            if (sink.size() != found.size())
+                throw invalid_argument("scan.tour_core", "a tour cut without its shore (internal error)");
+            if (sink.empty()) break;
+            for (std::size_t i = 0; i < sink.size(); ++i) {
+                cut_rows.push_back(lp.add_constraint(to_constraint(tm.m, sink.cuts()[i])));
+                shores.push_back(std::move(found[i]));
+            }
         }
         rep.core_edges = static_cast<long>(core.edges.size());
         if (lp_status == termination::infeasible && !outside.empty()) {
@@ -188,12 +196,23 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
             for (std::size_t e = 0; e < in_core.size(); ++e) in_core[e] = in_core[e] || more[e];
             continue;
         }
-        if (lp_status != termination::optimal) { // a limit, a proof of infeasibility, or a numerical failure
+        if (lp_status != termination::optimal && !(is_limit(lp_status) && root > -lp::inf)) {
+            // a proof of infeasibility, a numerical failure, or a limit before any root LP
             out.status = is_limit(lp_status) || lp_status == termination::infeasible ? lp_status : termination::numerical_error;
             break;
         }
-        double least_outside = lp::inf; // root + rc_e over the edges left out
-        for (double rc : rc_outside) least_outside = std::min(least_outside, root + rc);
+        // Every plan using steps left out costs at least root + sum of their rc: at least
+        // root + the negative rc's (times their upper bounds), or, when none is negative,
+        // root + the least rc. (After a limit, root and rc_outside are the last optimal LP's.)
+        double least_outside = root;
+        {
+            double negative_sum = 0.0, least = lp::inf;
+            for (std::size_t t = 0; t < outside.size(); ++t) {
+                if (rc_outside[t] < 0.0) negative_sum += rc_outside[t] * tp.edges[outside[t]].upper;
+                least = std::min(least, rc_outside[t]);
+            }
+            least_outside = negative_sum < 0.0 ? root + negative_sum : root + (outside.empty() ? lp::inf : least);
+        }
         if (o.log.enabled(log_level::info))
             o.log(log_level::info, "tour core: pass " + std::to_string(rep.passes) + ", " + std::to_string(core.edges.size()) +
                                        " of " + std::to_string(tp.edges.size()) + " edges (" + std::to_string(rep.priced) +
@@ -212,15 +231,17 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
         const solution sol = solve(tm.m, so);
         out = level_result_of(sol, tm.network);
         set_tour_order(out, sol, np, core, tm);
-        // The core's root bound holds for plans inside the core; root + rc_e for the others.
-        out.root_bound = std::max(root, std::min(out.root_bound > 0.0 ? out.root_bound : root, least_outside));
+        // The core's root bound holds for plans inside the core, least_outside for the others.
+        out.root_bound = std::min(out.root_bound > 0.0 ? out.root_bound : root, least_outside);
         const double z = out.objective;
         if (out.status == termination::optimal) {
+            // With duals feasible for every step (priced out), a step e left out is in a
+            // better plan only if root + rc_e < z; without, the steps of negative rc join too.
             const double target = z - 1e-6 * std::max(1.0, std::abs(z));
             std::vector<int> needed;
             for (std::size_t t = 0; t < outside.size(); ++t)
-                if (root + rc_outside[t] < target) needed.push_back(outside[t]);
-            if (needed.empty()) break; // no edge left out is in a better plan
+                if (root + rc_outside[t] < target || (!priced_out && rc_outside[t] < 0.0)) needed.push_back(outside[t]);
+            if (needed.empty() && priced_out) break; // no edge left out is in a better plan
             if (o.lim.time.exhausted()) { // no time for another pass: the core's optimum is not proven
                 out.status = termination::time_limit;
                 out.bound = std::min(z, least_outside);
