@@ -105,12 +105,14 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
         double root = -lp::inf;
         termination lp_status = termination::optimal;
         std::vector<double> rc_outside; // per `outside` entry, from the final root duals
+        std::vector<double> cut_dual;   // per cut row (those of the last priced LP), its dual there
         auto reduced_costs = [&]() {
             std::vector<double> pi_deg(static_cast<std::size_t>(k)), pi_cut;
             std::vector<int> live; // cut rows with a nonzero dual
             for (int v = 0; v < k; ++v) pi_deg[v] = lp.dual(tm.degree[v]);
+            cut_dual.assign(cut_rows.size(), 0.0);
             for (std::size_t i = 0; i < cut_rows.size(); ++i) {
-                const double pi = lp.dual(cut_rows[i]);
+                const double pi = cut_dual[i] = lp.dual(cut_rows[i]);
                 if (pi != 0.0) live.push_back(static_cast<int>(i)), pi_cut.push_back(pi);
             }
             std::vector<double> rc(outside.size());
@@ -216,21 +218,39 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
         if (o.log.enabled(log_level::info))
             o.log(log_level::info, "tour core: pass " + std::to_string(rep.passes) + ", " + std::to_string(core.edges.size()) +
                                        " of " + std::to_string(tp.edges.size()) + " edges (" + std::to_string(rep.priced) +
-                                       " priced in), root LP over every edge " + std::to_string(root) + ", " +
-                                       std::to_string(cut_rows.size()) + " cuts");
+                                       " priced in), root LP " + std::to_string(root) +
+                                       (priced_out ? " over every step" : " (pricing not finished)") + ", bound outside the core " +
+                                       std::to_string(least_outside) + ", " + std::to_string(cut_rows.size()) + " cuts");
 
         // --- branch-and-cut on the core --------------------------------------------------
+        // A fresh model over the core's steps (the same columns, built in the same order)
+        // with the root's binding cuts only: those of nonzero dual at the last priced LP and
+        // those added after it. The separators find the others again where they bind.
+        tour_model bc = build_tour_level(np, core);
+        if (bc.m.num_vars() != tm.m.num_vars())
+            throw invalid_argument("scan.tour_core", "the core model's columns differ from the root's (internal error)");
+        long kept = 0;
+        for (std::size_t i = 0; i < cut_rows.size(); ++i) {
+            if (i < cut_dual.size() && cut_dual[i] == 0.0) continue;
+            linear_expr e;
+            for (const linear_term& t : tm.m.expression(cut_rows[i]).terms()) e.add_term(bc.m.var_at(t.v.index()), t.coef);
+            bc.m.add_constraint(bounded_expr{std::move(e), tm.m.lower(cut_rows[i]), tm.m.upper(cut_rows[i])});
+            ++kept;
+        }
         solve_options so = solve_options_for(o);
-        network_separators seps(np, tm.network);
+        network_separators seps(np, bc.network);
         seps.attach(so);
-        graph::connectivity_separator tour(k, tm.local_edges, tour_col, columns_of(tm.y), 2);
-        graph::rooted_subtour_cuts rooted = tour_level_cuts(np, core, tm);
+        graph::connectivity_separator tour(k, bc.local_edges, tour_col, columns_of(bc.y), 2);
+        graph::rooted_subtour_cuts rooted = tour_level_cuts(np, core, bc);
         so.add_separator(tour);
         so.add_separator(rooted);
-        if (!start_cycle.empty()) set_tour_start(np, core, tm, start_cycle);
-        const solution sol = solve(tm.m, so);
-        out = level_result_of(sol, tm.network);
-        set_tour_order(out, sol, np, core, tm);
+        if (!start_cycle.empty()) set_tour_start(np, core, bc, start_cycle);
+        if (o.log.enabled(log_level::info))
+            o.log(log_level::info, "tour core: branch-and-cut on " + std::to_string(core.edges.size()) + " steps with " +
+                                       std::to_string(kept) + " of the root's " + std::to_string(cut_rows.size()) + " cuts");
+        const solution sol = solve(bc.m, so);
+        out = level_result_of(sol, bc.network);
+        set_tour_order(out, sol, np, core, bc);
         // The core's root bound holds for plans inside the core, least_outside for the others.
         out.root_bound = std::min(out.root_bound > 0.0 ? out.root_bound : root, least_outside);
         const double z = out.objective;
