@@ -23,6 +23,7 @@ struct tour_core_options {
     int price_batch = 500;   ///< most edges priced in per pricing round
     int root_rounds = 60;    ///< cut rounds of the root LP, at most
     double root_time_share = 0.5; ///< of the time left, for the root's rounds
+    int min_growth = 2000;   ///< steps a pass adds when the final check asks for more: max(this, core size)
 };
 
 /// What the core solve did, for the log and the bench.
@@ -267,8 +268,16 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
                 out.bound = std::min(z, least_outside);
                 break;
             }
-            o.log(log_level::info, "tour core: " + std::to_string(needed.size()) +
-                                       " edges left out could shorten the tour; adding them and solving again");
+            // The most promising first (least root + rc), at most as many as the core holds
+            // (or co.min_growth), so that the core stays sparse while it grows.
+            const std::size_t asked = needed.size();
+            std::map<int, double> rc_of;
+            for (std::size_t t = 0; t < outside.size(); ++t) rc_of[outside[t]] = rc_outside[t];
+            std::stable_sort(needed.begin(), needed.end(), [&](int a, int b) { return rc_of[a] < rc_of[b]; });
+            const std::size_t grow = std::max<std::size_t>(core.edges.size(), static_cast<std::size_t>(co.min_growth));
+            if (needed.size() > grow) needed.resize(grow);
+            o.log(log_level::info, "tour core: " + std::to_string(asked) + " steps left out could shorten the route; adding " +
+                                       std::to_string(needed.size()) + " of them and solving again");
             for (int e : needed) in_core[e] = 1;
             continue;
         }
