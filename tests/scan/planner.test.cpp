@@ -187,6 +187,39 @@ std::pair<int, double> brute_force_plan(const geometry::scene_geometry& g, int k
     return {0, 0.0};
 }
 
+/// The tour level over every candidate pair of a scene, plus the depot's steps for an open
+/// route; `step_upper` is each step's largest multiplicity (2 lets a closed tour of two use one).
+scan::detail::tour_problem every_pair_tour_problem(const geometry::scene_geometry& g, bool closed, int max_chosen,
+                                                   double step_upper) {
+    scan::detail::tour_problem tp;
+    const int n = static_cast<int>(g.candidates.size());
+    tp.in_tour.assign(n, 1);
+    tp.depot = !closed;
+    tp.max_chosen = max_chosen;
+    for (int a = 0; a < n; ++a)
+        for (int b = a + 1; b < n; ++b) tp.edges.push_back({a, b, g.routes(a, b), 0.0, step_upper});
+    if (tp.depot)
+        for (int a = 0; a < n; ++a) tp.edges.push_back({a, n, 0.0, 0.0, 1.0});
+    return tp;
+}
+
+/// Calls f(g, k, closed) on `instances` random grid scenes (a fixed standpoint in two of
+/// three), for k = 1 and 2 and closed and open routes, with the case captured.
+template <class F>
+void for_each_random_grid_case(std::mt19937& rng, int instances, F&& f) {
+    for (int instance = 0; instance < instances; ++instance) {
+        auto g = grid_scene(random_rows(rng, 3, 4, 3 + instance % 3), instance % 2 == 0);
+        if (instance % 3 != 2) g.fixed = {static_cast<int>(rng() % 12)};
+        for (int k : {1, 2})
+            for (bool closed : {true, false}) {
+                CAPTURE(instance);
+                CAPTURE(k);
+                CAPTURE(closed);
+                f(g, k, closed);
+            }
+    }
+}
+
 } // namespace
 
 TEST_CASE("TwoStep picks the fewest connected standpoints and their shortest tour") {
@@ -813,97 +846,83 @@ TEST_CASE("tour-level cuts never cut off a covering route, by brute force") {
     // every cut; both kinds occur, each cut off the point it came from.
     std::mt19937 rng(99);
     long rooted = 0, covering = 0, routes = 0;
-    for (int instance = 0; instance < 8; ++instance) {
-        auto g = grid_scene(random_rows(rng, 3, 4, 3 + instance % 3), instance % 2 == 0);
-        if (instance % 3 != 2) g.fixed = {static_cast<int>(rng() % 12)};
-        for (int k : {1, 2})
-            for (bool closed : {true, false}) {
-                CAPTURE(instance);
-                CAPTURE(k);
-                CAPTURE(closed);
-                const int count = brute_force_plan(g, k, closed).first;
-                if (count == 0) continue;
-                scan::plan_options opt;
-                opt.redundancy = k;
-                const scan::detail::network_problem np = scan::detail::scene_network(g, opt);
-                scan::detail::tour_problem tp;
-                const int n = np.nodes;
-                tp.in_tour.assign(n, 1);
-                tp.depot = !closed;
-                tp.max_chosen = count + 1 - static_cast<int>(g.fixed.size());
-                for (int a = 0; a < n; ++a)
-                    for (int b = a + 1; b < n; ++b) tp.edges.push_back({a, b, g.routes(a, b), 0.0, closed ? 2.0 : 1.0});
-                if (tp.depot)
-                    for (int a = 0; a < n; ++a) tp.edges.push_back({a, n, 0.0, 0.0, 1.0});
-                const scan::detail::tour_model tm = scan::detail::build_tour_level(np, tp);
-                graph::rooted_subtour_cuts sep = scan::detail::tour_level_cuts(np, tp, tm);
-                sep.set_root_limits(1000, 100000, 100000, 100000);
-                const auto num_vars = static_cast<std::size_t>(tm.m.num_vars());
-                auto lhs_of = [](const mip::cut& c, const std::vector<double>& x) {
-                    double lhs = 0;
-                    for (std::size_t t = 0; t < c.index.size(); ++t) lhs += c.value[t] * x[c.index[t]];
-                    return lhs;
-                };
-                std::vector<mip::cut> cuts;
-                std::uniform_real_distribution<double> unit(0.0, 1.0);
-                for (int point = 0; point < 15; ++point) {
-                    // Sparse random y, and x from the degree rows y(delta(v)) = 2 x_v, on which the
-                    // cuts' inside form and their delta form agree.
-                    std::vector<double> x(num_vars, 0.0);
-                    for (std::size_t e = 0; e < tm.y.size(); ++e) {
-                        const double ye = unit(rng) < 0.15 ? unit(rng) : 0.0;
-                        x[tm.y[e].index()] = ye;
-                        x[tm.tour_var[tm.local_edges[e].first].index()] += ye / 2;
-                        x[tm.tour_var[tm.local_edges[e].second].index()] += ye / 2;
-                    }
-                    mip::cut_sink sink;
-                    sep.separate(mip::separation_point{x, false, 0}, sink);
-                    for (const mip::cut& c : sink.cuts()) {
-                        const double lhs = lhs_of(c, x);
-                        CHECK((lhs > c.upper + 1e-9 || lhs < c.lower - 1e-9)); // violated where found
-                        (c.upper == -1.0 ? covering : rooted) += 1;
-                        cuts.push_back(c);
-                    }
+    for_each_random_grid_case(rng, 8, [&](const geometry::scene_geometry& g, int k, bool closed) {
+            const int count = brute_force_plan(g, k, closed).first;
+            if (count == 0) return;
+            scan::plan_options opt;
+            opt.redundancy = k;
+            const scan::detail::network_problem np = scan::detail::scene_network(g, opt);
+            const int n = np.nodes;
+            const scan::detail::tour_problem tp =
+                every_pair_tour_problem(g, closed, count + 1 - static_cast<int>(g.fixed.size()), closed ? 2.0 : 1.0);
+            const scan::detail::tour_model tm = scan::detail::build_tour_level(np, tp);
+            graph::rooted_subtour_cuts sep = scan::detail::tour_level_cuts(np, tp, tm);
+            sep.set_root_limits(1000, 100000, 100000, 100000);
+            const auto num_vars = static_cast<std::size_t>(tm.m.num_vars());
+            auto lhs_of = [](const mip::cut& c, const std::vector<double>& x) {
+                double lhs = 0;
+                for (std::size_t t = 0; t < c.index.size(); ++t) lhs += c.value[t] * x[c.index[t]];
+                return lhs;
+            };
+            std::vector<mip::cut> cuts;
+            std::uniform_real_distribution<double> unit(0.0, 1.0);
+            for (int point = 0; point < 15; ++point) {
+                // Sparse random y, and x from the degree rows y(delta(v)) = 2 x_v, on which the
+                // cuts' inside form and their delta form agree.
+                std::vector<double> x(num_vars, 0.0);
+                for (std::size_t e = 0; e < tm.y.size(); ++e) {
+                    const double ye = unit(rng) < 0.15 ? unit(rng) : 0.0;
+                    x[tm.y[e].index()] = ye;
+                    x[tm.tour_var[tm.local_edges[e].first].index()] += ye / 2;
+                    x[tm.tour_var[tm.local_edges[e].second].index()] += ye / 2;
                 }
-                // Every route of every feasible set, as an integral point of the tour level.
-                std::map<std::pair<int, int>, int> edge_of;
-                for (std::size_t e = 0; e < tm.local_edges.size(); ++e) {
-                    const auto [a, b] = tm.local_edges[e];
-                    edge_of[{std::min(a, b), std::max(a, b)}] = static_cast<int>(e);
-                }
-                unsigned fixed_mask = 0;
-                for (int f : g.fixed) fixed_mask |= 1u << f;
-                for (unsigned mask = 1; mask < (1u << 12); ++mask) {
-                    const int size = std::popcount(mask);
-                    if (size < 2 || size > std::min(count + 1, 6) || (mask & fixed_mask) != fixed_mask) continue;
-                    std::vector<int> chosen;
-                    for (int v = 0; v < 12; ++v)
-                        if (mask >> v & 1) chosen.push_back(v);
-                    if (!covers(g, chosen) || !connected(g, chosen) || !after_pruning_k_edge_connected(g, chosen, k)) continue;
-                    std::vector<int> order = chosen; // closed: cycles from chosen[0]; open: every path
-                    do {
-                        if (closed && order.front() != chosen.front()) break;
-                        std::vector<double> x(num_vars, 0.0);
-                        for (int v : chosen) x[tm.tour_var[tm.tour_id[v]].index()] = 1.0;
-                        std::vector<int> cycle(order.begin(), order.end());
-                        if (tp.depot) {
-                            x[tm.tour_var.back().index()] = 1.0;
-                            cycle.insert(cycle.begin(), n);
-                        }
-                        for (std::size_t s = 0; s < cycle.size(); ++s) {
-                            const int a = tm.tour_id[cycle[s]], b = tm.tour_id[cycle[(s + 1) % cycle.size()]];
-                            x[tm.y[edge_of.at({std::min(a, b), std::max(a, b)})].index()] += 1.0;
-                        }
-                        ++routes;
-                        for (const mip::cut& c : cuts) {
-                            const double lhs = lhs_of(c, x);
-                            CHECK(lhs <= c.upper + 1e-9);
-                            CHECK(lhs >= c.lower - 1e-9);
-                        }
-                    } while (std::next_permutation(order.begin(), order.end()));
+                mip::cut_sink sink;
+                sep.separate(mip::separation_point{x, false, 0}, sink);
+                for (const mip::cut& c : sink.cuts()) {
+                    const double lhs = lhs_of(c, x);
+                    CHECK((lhs > c.upper + 1e-9 || lhs < c.lower - 1e-9)); // violated where found
+                    (c.upper == -1.0 ? covering : rooted) += 1;
+                    cuts.push_back(c);
                 }
             }
-    }
+            // Every route of every feasible set, as an integral point of the tour level.
+            std::map<std::pair<int, int>, int> edge_of;
+            for (std::size_t e = 0; e < tm.local_edges.size(); ++e) {
+                const auto [a, b] = tm.local_edges[e];
+                edge_of[{std::min(a, b), std::max(a, b)}] = static_cast<int>(e);
+            }
+            unsigned fixed_mask = 0;
+            for (int f : g.fixed) fixed_mask |= 1u << f;
+            for (unsigned mask = 1; mask < (1u << 12); ++mask) {
+                const int size = std::popcount(mask);
+                if (size < 2 || size > std::min(count + 1, 6) || (mask & fixed_mask) != fixed_mask) return;
+                std::vector<int> chosen;
+                for (int v = 0; v < 12; ++v)
+                    if (mask >> v & 1) chosen.push_back(v);
+                if (!covers(g, chosen) || !connected(g, chosen) || !after_pruning_k_edge_connected(g, chosen, k)) return;
+                std::vector<int> order = chosen; // closed: cycles from chosen[0]; open: every path
+                do {
+                    if (closed && order.front() != chosen.front()) break;
+                    std::vector<double> x(num_vars, 0.0);
+                    for (int v : chosen) x[tm.tour_var[tm.tour_id[v]].index()] = 1.0;
+                    std::vector<int> cycle(order.begin(), order.end());
+                    if (tp.depot) {
+                        x[tm.tour_var.back().index()] = 1.0;
+                        cycle.insert(cycle.begin(), n);
+                    }
+                    for (std::size_t s = 0; s < cycle.size(); ++s) {
+                        const int a = tm.tour_id[cycle[s]], b = tm.tour_id[cycle[(s + 1) % cycle.size()]];
+                        x[tm.y[edge_of.at({std::min(a, b), std::max(a, b)})].index()] += 1.0;
+                    }
+                    ++routes;
+                    for (const mip::cut& c : cuts) {
+                        const double lhs = lhs_of(c, x);
+                        CHECK(lhs <= c.upper + 1e-9);
+                        CHECK(lhs >= c.lower - 1e-9);
+                    }
+                } while (std::next_permutation(order.begin(), order.end()));
+            }
+    });
     MESSAGE("tour-level cuts: " << rooted << " rooted and " << covering << " covering-tour cuts checked on " << routes << " routes");
     CHECK(routes > 0);
     CHECK(rooted > 0);
@@ -919,91 +938,77 @@ TEST_CASE("the tour level on a core of its edges reaches the brute-force optimum
     // Every cut's recorded shore gives the coefficients the row has on the edges it was cut on.
     std::mt19937 rng(1234);
     long priced = 0, passes = 0, shores_checked = 0, stopped = 0, shorter = 0;
-    for (int instance = 0; instance < 24; ++instance) {
-        auto g = grid_scene(random_rows(rng, 3, 4, 3 + instance % 3), instance % 2 == 0);
-        if (instance % 3 != 2) g.fixed = {static_cast<int>(rng() % 12)};
-        for (int k : {1, 2})
-            for (bool closed : {true, false}) {
-                CAPTURE(instance);
-                CAPTURE(k);
-                CAPTURE(closed);
-                const auto [count, tour] = brute_force_plan(g, k, closed);
-                if (count < 2) continue;
-                scan::plan_options opt;
-                opt.redundancy = k;
-                const scan::detail::network_problem np = scan::detail::scene_network(g, opt);
-                scan::detail::tour_problem tp;
-                const int n = np.nodes;
-                tp.in_tour.assign(n, 1);
-                tp.depot = !closed;
-                tp.max_chosen = count - static_cast<int>(g.fixed.size());
-                for (int a = 0; a < n; ++a)
-                    for (int b = a + 1; b < n; ++b) tp.edges.push_back({a, b, g.routes(a, b), 0.0, closed && count == 2 ? 2.0 : 1.0});
-                if (tp.depot)
-                    for (int a = 0; a < n; ++a) tp.edges.push_back({a, n, 0.0, 0.0, 1.0});
-                // The start: TwoStep's plan (the fewest standpoints, its own shortest route), as OneStep starts.
-                scan::plan_options two;
-                two.redundancy = k;
-                two.closed_tour = closed;
-                const scan::plan start = scan::solve_plan(g, two);
-                REQUIRE(static_cast<int>(start.standpoints.size()) == count);
-                shorter += start.tour_length > tour + 1e-6; // the core search must find other standpoints
-                std::vector<int> cycle = start.standpoints;
-                if (tp.depot) cycle.insert(cycle.begin(), n);
-                for (int rounds : {0, 60}) { // without cut rounds the root is weak and the final check adds edges
-                    CAPTURE(rounds);
-                    scan::detail::tour_core_options co;
-                    co.neighbours = 1;
-                    co.price_batch = 2;
-                    co.root_rounds = rounds;
-                    scan::detail::tour_core_report rep;
-                    const scan::detail::level_result r = scan::detail::solve_tour_level_on_core(np, tp, cycle, {}, co, &rep);
-                    REQUIRE(r.status == termination::optimal);
-                    CHECK(r.objective == doctest::Approx(tour));
-                    CHECK(r.bound == doctest::Approx(tour));
-                    CHECK(r.root_bound <= tour + 1e-6);
-                    CHECK(static_cast<int>(r.chosen.size()) == count);
-                    priced += rep.priced;
-                    passes += rep.passes;
-                    scan::detail::level_options one_node;
-                    one_node.lim.node_limit = 1;
-                    const scan::detail::level_result s = scan::detail::solve_tour_level_on_core(np, tp, cycle, one_node, co);
-                    CHECK(s.bound <= tour + 1e-6);
-                    if (s.status != termination::optimal) ++stopped;
-                }
-                // Shores: at a random fractional point of the full edge set, each cut's
-                // coefficient on every edge column is the one its shore gives.
-                const scan::detail::tour_model tm = scan::detail::build_tour_level(np, tp);
-                graph::rooted_subtour_cuts rooted = scan::detail::tour_level_cuts(np, tp, tm);
-                graph::connectivity_separator subtour(static_cast<int>(tm.tour_var.size()), tm.local_edges,
-                                                      columns_of(tm.tour_var), columns_of(tm.y), 2);
-                std::vector<graph::edge_cut_shore> shores;
-                rooted.record_shores(&shores);
-                subtour.record_shores(&shores);
-                std::uniform_real_distribution<double> unit(0.0, 1.0);
-                std::vector<double> x(static_cast<std::size_t>(tm.m.num_vars()), 0.0);
+    for_each_random_grid_case(rng, 24, [&](const geometry::scene_geometry& g, int k, bool closed) {
+            const auto [count, tour] = brute_force_plan(g, k, closed);
+            if (count < 2) return;
+            scan::plan_options opt;
+            opt.redundancy = k;
+            const scan::detail::network_problem np = scan::detail::scene_network(g, opt);
+            const int n = np.nodes;
+            const scan::detail::tour_problem tp = every_pair_tour_problem(
+                g, closed, count - static_cast<int>(g.fixed.size()), closed && count == 2 ? 2.0 : 1.0);
+            // The start: TwoStep's plan (the fewest standpoints, its own shortest route), as OneStep starts.
+            scan::plan_options two;
+            two.redundancy = k;
+            two.closed_tour = closed;
+            const scan::plan start = scan::solve_plan(g, two);
+            REQUIRE(static_cast<int>(start.standpoints.size()) == count);
+            shorter += start.tour_length > tour + 1e-6; // the core search must find other standpoints
+            std::vector<int> cycle = start.standpoints;
+            if (tp.depot) cycle.insert(cycle.begin(), n);
+            for (int rounds : {0, 60}) { // without cut rounds the root is weak and the final check adds edges
+                CAPTURE(rounds);
+                scan::detail::tour_core_options co;
+                co.neighbours = 1;
+                co.price_batch = 2;
+                co.root_rounds = rounds;
+                scan::detail::tour_core_report rep;
+                const scan::detail::level_result r = scan::detail::solve_tour_level_on_core(np, tp, cycle, {}, co, &rep);
+                REQUIRE(r.status == termination::optimal);
+                CHECK(r.objective == doctest::Approx(tour));
+                CHECK(r.bound == doctest::Approx(tour));
+                CHECK(r.root_bound <= tour + 1e-6);
+                CHECK(static_cast<int>(r.chosen.size()) == count);
+                priced += rep.priced;
+                passes += rep.passes;
+                scan::detail::level_options one_node;
+                one_node.lim.node_limit = 1;
+                const scan::detail::level_result s = scan::detail::solve_tour_level_on_core(np, tp, cycle, one_node, co);
+                CHECK(s.bound <= tour + 1e-6);
+                if (s.status != termination::optimal) ++stopped;
+            }
+            // Shores: at a random fractional point of the full edge set, each cut's
+            // coefficient on every edge column is the one its shore gives.
+            const scan::detail::tour_model tm = scan::detail::build_tour_level(np, tp);
+            graph::rooted_subtour_cuts rooted = scan::detail::tour_level_cuts(np, tp, tm);
+            graph::connectivity_separator subtour(static_cast<int>(tm.tour_var.size()), tm.local_edges,
+                                                  columns_of(tm.tour_var), columns_of(tm.y), 2);
+            std::vector<graph::edge_cut_shore> shores;
+            rooted.record_shores(&shores);
+            subtour.record_shores(&shores);
+            std::uniform_real_distribution<double> unit(0.0, 1.0);
+            std::vector<double> x(static_cast<std::size_t>(tm.m.num_vars()), 0.0);
+            for (std::size_t e = 0; e < tm.y.size(); ++e) {
+                const double ye = unit(rng) < 0.2 ? unit(rng) : 0.0;
+                x[tm.y[e].index()] = ye;
+                x[tm.tour_var[tm.local_edges[e].first].index()] += ye / 2;
+                x[tm.tour_var[tm.local_edges[e].second].index()] += ye / 2;
+            }
+            mip::cut_sink sink;
+            rooted.separate(mip::separation_point{x, false, 0}, sink);
+            subtour.separate(mip::separation_point{x, false, 0}, sink);
+            REQUIRE(shores.size() == sink.size());
+            for (std::size_t i = 0; i < sink.size(); ++i) {
+                std::map<int, double> coef;
+                for (std::size_t t = 0; t < sink.cuts()[i].index.size(); ++t) coef[sink.cuts()[i].index[t]] += sink.cuts()[i].value[t];
                 for (std::size_t e = 0; e < tm.y.size(); ++e) {
-                    const double ye = unit(rng) < 0.2 ? unit(rng) : 0.0;
-                    x[tm.y[e].index()] = ye;
-                    x[tm.tour_var[tm.local_edges[e].first].index()] += ye / 2;
-                    x[tm.tour_var[tm.local_edges[e].second].index()] += ye / 2;
-                }
-                mip::cut_sink sink;
-                rooted.separate(mip::separation_point{x, false, 0}, sink);
-                subtour.separate(mip::separation_point{x, false, 0}, sink);
-                REQUIRE(shores.size() == sink.size());
-                for (std::size_t i = 0; i < sink.size(); ++i) {
-                    std::map<int, double> coef;
-                    for (std::size_t t = 0; t < sink.cuts()[i].index.size(); ++t) coef[sink.cuts()[i].index[t]] += sink.cuts()[i].value[t];
-                    for (std::size_t e = 0; e < tm.y.size(); ++e) {
-                        const auto [a, b] = tm.local_edges[e];
-                        const auto it = coef.find(tm.y[e].index());
-                        CHECK((it == coef.end() ? 0.0 : it->second) == shores[i].coefficient(a, b));
-                        ++shores_checked;
-                    }
+                    const auto [a, b] = tm.local_edges[e];
+                    const auto it = coef.find(tm.y[e].index());
+                    CHECK((it == coef.end() ? 0.0 : it->second) == shores[i].coefficient(a, b));
+                    ++shores_checked;
                 }
             }
-    }
+    });
     MESSAGE("tour core: " << shorter << " optima shorter than the start; " << priced << " edges priced in over " << passes << " passes; " << stopped
                           << " one-node searches stopped; " << shores_checked << " shore coefficients checked");
     CHECK(shorter > 0);
