@@ -895,11 +895,11 @@ TEST_CASE("tour-level cuts never cut off a covering route, by brute force") {
             for (int f : g.fixed) fixed_mask |= 1u << f;
             for (unsigned mask = 1; mask < (1u << 12); ++mask) {
                 const int size = std::popcount(mask);
-                if (size < 2 || size > std::min(count + 1, 6) || (mask & fixed_mask) != fixed_mask) return;
+                if (size < 2 || size > std::min(count + 1, 6) || (mask & fixed_mask) != fixed_mask) continue;
                 std::vector<int> chosen;
                 for (int v = 0; v < 12; ++v)
                     if (mask >> v & 1) chosen.push_back(v);
-                if (!covers(g, chosen) || !connected(g, chosen) || !after_pruning_k_edge_connected(g, chosen, k)) return;
+                if (!covers(g, chosen) || !connected(g, chosen) || !after_pruning_k_edge_connected(g, chosen, k)) continue;
                 std::vector<int> order = chosen; // closed: cycles from chosen[0]; open: every path
                 do {
                     if (closed && order.front() != chosen.front()) break;
