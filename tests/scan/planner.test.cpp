@@ -203,6 +203,21 @@ scan::detail::tour_problem every_pair_tour_problem(const geometry::scene_geometr
     return tp;
 }
 
+/// A random point of the tour level: each y_e nonzero with probability `density` (uniform
+/// in [0, 1)), and x from the degree rows y(delta(v)) = 2 x_v, where the tour cuts' inside
+/// form and their delta form agree.
+std::vector<double> random_degree_point(const scan::detail::tour_model& tm, std::mt19937& rng, double density) {
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<double> x(static_cast<std::size_t>(tm.m.num_vars()), 0.0);
+    for (std::size_t e = 0; e < tm.y.size(); ++e) {
+        const double ye = unit(rng) < density ? unit(rng) : 0.0;
+        x[tm.y[e].index()] = ye;
+        x[tm.tour_var[tm.local_edges[e].first].index()] += ye / 2;
+        x[tm.tour_var[tm.local_edges[e].second].index()] += ye / 2;
+    }
+    return x;
+}
+
 /// Calls f(g, k, closed) on `instances` random grid scenes (a fixed standpoint in two of
 /// three), for k = 1 and 2 and closed and open routes, with the case captured.
 template <class F>
@@ -865,17 +880,8 @@ TEST_CASE("tour-level cuts never cut off a covering route, by brute force") {
                 return lhs;
             };
             std::vector<mip::cut> cuts;
-            std::uniform_real_distribution<double> unit(0.0, 1.0);
             for (int point = 0; point < 15; ++point) {
-                // Sparse random y, and x from the degree rows y(delta(v)) = 2 x_v, on which the
-                // cuts' inside form and their delta form agree.
-                std::vector<double> x(num_vars, 0.0);
-                for (std::size_t e = 0; e < tm.y.size(); ++e) {
-                    const double ye = unit(rng) < 0.15 ? unit(rng) : 0.0;
-                    x[tm.y[e].index()] = ye;
-                    x[tm.tour_var[tm.local_edges[e].first].index()] += ye / 2;
-                    x[tm.tour_var[tm.local_edges[e].second].index()] += ye / 2;
-                }
+                const std::vector<double> x = random_degree_point(tm, rng, 0.15);
                 mip::cut_sink sink;
                 sep.separate(mip::separation_point{x, false, 0}, sink);
                 for (const mip::cut& c : sink.cuts()) {
@@ -986,14 +992,7 @@ TEST_CASE("the tour level on a core of its edges reaches the brute-force optimum
             std::vector<graph::edge_cut_shore> shores;
             rooted.record_shores(&shores);
             subtour.record_shores(&shores);
-            std::uniform_real_distribution<double> unit(0.0, 1.0);
-            std::vector<double> x(static_cast<std::size_t>(tm.m.num_vars()), 0.0);
-            for (std::size_t e = 0; e < tm.y.size(); ++e) {
-                const double ye = unit(rng) < 0.2 ? unit(rng) : 0.0;
-                x[tm.y[e].index()] = ye;
-                x[tm.tour_var[tm.local_edges[e].first].index()] += ye / 2;
-                x[tm.tour_var[tm.local_edges[e].second].index()] += ye / 2;
-            }
+            const std::vector<double> x = random_degree_point(tm, rng, 0.2);
             mip::cut_sink sink;
             rooted.separate(mip::separation_point{x, false, 0}, sink);
             subtour.separate(mip::separation_point{x, false, 0}, sink);

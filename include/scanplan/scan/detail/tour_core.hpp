@@ -64,18 +64,21 @@ inline std::vector<char> initial_tour_core(const network_problem& np, const tour
 }
 
 /// The tour level as solve_tour_level solves it (default formulation), on a
-/// core of the edges. Each pass: the model over the core's edges; its root
-/// LP with the tour cuts (generalized subtour, rooted and covering-tour cuts,
-/// whose shores are kept) and pricing: an edge e outside the core with
-/// reduced cost rc_e = c_e - pi(deg a) - pi(deg b) - sum_k pi_k a_k(e) < 0
-/// (a_k(e) read off cut k's shore) joins the model as a column, until the LP
-/// has no violated cut of the round limit and no negative reduced cost. Its
-/// value `root` then bounds the LP over every edge, and every plan whose tour
-/// uses an edge e left out costs at least root + rc_e (the duals are feasible
-/// for the whole LP). Branch-and-cut on the core follows; an optimum z of the
-/// core is optimal when no edge left out has root + rc_e < z, else those
-/// edges join the core and the next pass starts. A search stopped by a limit
-/// reports min(core bound, root + least rc_e outside), a bound on every plan.
+/// core of the edges. Each pass: the model over the core's edges and its
+/// root on the live LP, where each round prices in the edges outside the core
+/// of reduced cost rc_e = c_e - pi(deg a) - pi(deg b) - sum_k pi_k a_k(e) < 0
+/// (a_k(e) read off cut k's recorded shore) and, when none is left, separates
+/// the tour cuts (generalized subtour, rooted and covering-tour), until
+/// neither adds, the bound stalls or the root's share of the time is spent.
+/// With `root` the last LP's value, a plan using the edges E' left out costs
+/// at least root + rc(E'): at least root + the least rc_e when none is
+/// negative (pricing finished), at least root + the negative rc's in any
+/// case (the bound outside the core). Branch-and-cut (solve_tour_model) then
+/// runs on a fresh model of the core with the root's binding cuts; its
+/// optimum z is optimal when pricing had finished and no edge left out has
+/// root + rc_e < z, else the most promising of those edges join the core and
+/// the next pass starts. A search stopped by a limit reports
+/// min(core bound, bound outside the core), a bound on every plan.
 inline level_result solve_tour_level_on_core(const network_problem& np, const tour_problem& tp,
                                              const std::vector<int>& start_cycle, const level_options& o,
                                              const tour_core_options& co = {}, tour_core_report* report = nullptr) {
@@ -238,20 +241,10 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
             bc.m.add_constraint(bounded_expr{std::move(e), tm.m.lower(cut_rows[i]), tm.m.upper(cut_rows[i])});
             ++kept;
         }
-        solve_options so = solve_options_for(o);
-        network_separators seps(np, bc.network);
-        seps.attach(so);
-        graph::connectivity_separator tour(k, bc.local_edges, tour_col, columns_of(bc.y), 2);
-        graph::rooted_subtour_cuts rooted = tour_level_cuts(np, core, bc);
-        so.add_separator(tour);
-        so.add_separator(rooted);
-        if (!start_cycle.empty()) set_tour_start(np, core, bc, start_cycle);
         if (o.log.enabled(log_level::info))
             o.log(log_level::info, "tour core: branch-and-cut on " + std::to_string(core.edges.size()) + " steps with " +
                                        std::to_string(kept) + " of the root's " + std::to_string(cut_rows.size()) + " cuts");
-        const solution sol = solve(bc.m, so);
-        out = level_result_of(sol, bc.network);
-        set_tour_order(out, sol, np, core, bc);
+        out = solve_tour_model(np, core, bc, start_cycle, o);
         // The core's root bound holds for plans inside the core, least_outside for the others.
         out.root_bound = std::min(out.root_bound > 0.0 ? out.root_bound : root, least_outside);
         const double z = out.objective;
@@ -259,9 +252,10 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
             // With duals feasible for every step (priced out), a step e left out is in a
             // better plan only if root + rc_e < z; without, the steps of negative rc join too.
             const double target = z - 1e-6 * std::max(1.0, std::abs(z));
-            std::vector<int> needed;
+            std::vector<std::pair<double, int>> needed; // (rc, edge)
             for (std::size_t t = 0; t < outside.size(); ++t)
-                if (root + rc_outside[t] < target || (!priced_out && rc_outside[t] < 0.0)) needed.push_back(outside[t]);
+                if (root + rc_outside[t] < target || (!priced_out && rc_outside[t] < 0.0))
+                    needed.push_back({rc_outside[t], outside[t]});
             if (needed.empty() && priced_out) break; // no edge left out is in a better plan
             if (o.lim.time.exhausted()) { // no time for another pass: the core's optimum is not proven
                 out.status = termination::time_limit;
@@ -271,14 +265,12 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
             // The most promising first (least root + rc), at most as many as the core holds
             // (or co.min_growth), so that the core stays sparse while it grows.
             const std::size_t asked = needed.size();
-            std::map<int, double> rc_of;
-            for (std::size_t t = 0; t < outside.size(); ++t) rc_of[outside[t]] = rc_outside[t];
-            std::stable_sort(needed.begin(), needed.end(), [&](int a, int b) { return rc_of[a] < rc_of[b]; });
+            std::stable_sort(needed.begin(), needed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
             const std::size_t grow = std::max<std::size_t>(core.edges.size(), static_cast<std::size_t>(co.min_growth));
             if (needed.size() > grow) needed.resize(grow);
             o.log(log_level::info, "tour core: " + std::to_string(asked) + " steps left out could shorten the route; adding " +
                                        std::to_string(needed.size()) + " of them and solving again");
-            for (int e : needed) in_core[e] = 1;
+            for (const auto& entry : needed) in_core[entry.second] = 1;
             continue;
         }
         out.bound = std::min(out.bound, least_outside);

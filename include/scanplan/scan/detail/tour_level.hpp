@@ -209,28 +209,21 @@ inline void set_tour_order(level_result& r, const solution& sol, const network_p
         for (int v : walk_tour(k, in_tour_ids, ye, first)) r.order.push_back(back[v]);
 }
 
-/// Tour level: min tour cost over the network problem with the tour
-/// problem's degree rows and edges; generalized subtour cuts y(delta(S)) >=
-/// 2 (x_i + x_j - 1) by max-flow (the paper formulation: only at integral
-/// points). `start_cycle` (tour nodes in order, the depot as np.nodes) is
-/// a MIP start when non-empty. The order reported begins at the depot, or
-/// else at the first chosen tour node.
-inline level_result solve_tour_level(const network_problem& np, const tour_problem& tp,
+/// Branch-and-cut on a built tour level `tm` (of `tp`, possibly holding rows
+/// added after build_tour_level): the network's separators, generalized
+/// subtour cuts y(delta(S)) >= 2 (x_i + x_j - 1) by max-flow and the rooted
+/// and covering-tour cuts (the paper formulation: the subtour cuts only at
+/// integral points); `start_cycle` (tour nodes in order, the depot as
+/// np.nodes) is a MIP start when non-empty. The order reported begins at the
+/// depot, or else at the first chosen tour node.
+inline level_result solve_tour_model(const network_problem& np, const tour_problem& tp, tour_model& tm,
                                      const std::vector<int>& start_cycle, const level_options& o) {
-    if (o.lim.time.stop_requested()) { // before a second of model building
-        level_result stopped;
-        stopped.status = termination::interrupted;
-        return stopped;
-    }
-    tour_model tm = build_tour_level(np, tp);
-    const network_vars& c = tm.network;
-    const std::vector<std::pair<int, int>>& local_edges = tm.local_edges;
-    const std::vector<int> tour_col = columns_of(tm.tour_var), y = columns_of(tm.y);
+    const std::vector<int> tour_col = columns_of(tm.tour_var);
     const int k = static_cast<int>(tour_col.size());
     solve_options so = solve_options_for(o);
-    network_separators seps(np, c);
+    network_separators seps(np, tm.network);
     seps.attach(so);
-    graph::connectivity_separator tour(k, local_edges, tour_col, y, 2);
+    graph::connectivity_separator tour(k, tm.local_edges, tour_col, columns_of(tm.y), 2);
     lazy_only<graph::connectivity_separator> lazy_tour(tour);
     graph::rooted_subtour_cuts rooted = tour_level_cuts(np, tp, tm);
     if (np.paper) {
@@ -241,9 +234,23 @@ inline level_result solve_tour_level(const network_problem& np, const tour_probl
     }
     if (!start_cycle.empty()) set_tour_start(np, tp, tm, start_cycle);
     const solution sol = solve(tm.m, so);
-    level_result r = level_result_of(sol, c);
+    level_result r = level_result_of(sol, tm.network);
     set_tour_order(r, sol, np, tp, tm);
     return r;
+}
+
+/// Tour level: min tour cost over the network problem with the tour
+/// problem's degree rows and edges, by solve_tour_model on the model of
+/// every edge.
+inline level_result solve_tour_level(const network_problem& np, const tour_problem& tp,
+                                     const std::vector<int>& start_cycle, const level_options& o) {
+    if (o.lim.time.stop_requested()) { // before a second of model building
+        level_result stopped;
+        stopped.status = termination::interrupted;
+        return stopped;
+    }
+    tour_model tm = build_tour_level(np, tp);
+    return solve_tour_model(np, tp, tm, start_cycle, o);
 }
 
 } // namespace scanplan::scan::detail
