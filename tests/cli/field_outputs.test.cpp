@@ -19,8 +19,9 @@
 
 namespace {
 
-scanplan::test::process_result cli(const std::string& arguments) {
-    return scanplan::test::run_process(std::string(SCANPLAN_CLI) + " " + arguments);
+/// Runs the program with `arguments`; `environment` (e.g. "NAME=value ") goes before it on the shell line.
+scanplan::test::process_result cli(const std::string& arguments, const std::string& environment = "") {
+    return scanplan::test::run_process(environment + std::string(SCANPLAN_CLI) + " " + arguments);
 }
 
 std::string slurp(const std::string& path) {
@@ -86,6 +87,21 @@ TEST_CASE("plan --crs EPSG:N: the plan carries the URN; a geographic or unknown 
     const auto garbled = cli("plan " + bundled + "--crs 28992");
     CHECK(garbled.exit_code == 2);
     CHECK(garbled.err.find("flag --crs expects EPSG:N, got '28992'") != std::string::npos);
+}
+
+TEST_CASE("PROJ is loaded only by a command that needs a CRS (solve and --version start without it)") {
+    // glibc's loader lists every library it maps under LD_DEBUG=libs; PROJ brings ~40 of them.
+    const std::string afiro = std::string(SCANPLAN_TEST_DATA) + "/netlib/afiro.mps.gz";
+    const auto solve = cli("solve " + afiro + " --quiet", "LD_DEBUG=libs ");
+    REQUIRE(solve.exit_code == 0);
+    CHECK(solve.err.find("calling init:") != std::string::npos); // the loader did report
+    CHECK(solve.err.find("libproj") == std::string::npos);
+    const auto version = cli("--version", "LD_DEBUG=libs ");
+    CHECK(version.err.find("libproj") == std::string::npos);
+    const scanplan::test::temp_dir dir;
+    const auto crs = cli("plan " + bundled + "--quiet --crs EPSG:28992 -o " + dir.file("rd.geojson"), "LD_DEBUG=libs ");
+    REQUIRE(crs.exit_code == 0);
+    CHECK(crs.err.find("libproj") != std::string::npos);
 }
 
 TEST_CASE("plan --report: one row per standpoint, legs adding up to the tour, no network reference") {
