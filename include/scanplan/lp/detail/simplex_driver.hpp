@@ -20,49 +20,75 @@ namespace scanplan::lp::detail {
 inline constexpr double pivot_mismatch = 1e-6; ///< relative gap allowed between the pivot from the column and from the row
 inline constexpr int max_rounds = 20;           ///< primal/dual runs (each verified on a fresh factor) before giving up
 
-/// Phase-1 costs: -1 on basics below their lower bound, +1 above their
-/// upper one, 0 elsewhere. Returns false (costs untouched) when the basis is primal feasible.
-inline bool phase1_costs(const simplex_state& st, std::vector<double>& phase_cost) {
+/// Brings the phase-1 costs up to date with the basic values: -1 on basics
+/// below their lower bound, +1 above their upper one, 0 elsewhere (the
+/// caller zeroes a leaving variable's). Returns whether any cost changed;
+/// `phase1` says whether any basic is infeasible.
+inline bool refresh_phase1_costs(const simplex_state& st, std::vector<double>& phase_cost, bool& phase1) {
     const double ptol = st.opt.tol.primal_feasibility;
-    bool phase1 = false;
-    for (int i = 0; i < st.m; ++i)
-        if (st.primal_infeasibility(st.head[i]) > 0.0) {
-            phase1 = true;
-            break;
-        }
-    if (!phase1) return false;
-    std::fill(phase_cost.begin(), phase_cost.end(), 0.0);
+    bool changed = false;
+    phase1 = false;
     for (int i = 0; i < st.m; ++i) {
         const int j = st.head[i];
-        if (st.x[j] < st.lo[j] - ptol)
-            phase_cost[j] = -1.0;
-        else if (st.x[j] > st.up[j] + ptol)
-            phase_cost[j] = 1.0;
+        const double c = st.x[j] < st.lo[j] - ptol ? -1.0 : st.x[j] > st.up[j] + ptol ? 1.0 : 0.0;
+        if (c != 0.0) phase1 = true;
+        if (c != phase_cost[j]) phase_cost[j] = c, changed = true;
     }
-    return true;
+    return changed;
+}
+
+/// Reduced costs after the basis change at row r (q entering, alpha_r = pivot,
+/// w the pivot row of the basis before it): d_j -= theta d * alpha_rj with
+/// theta = d_q / alpha_rq; the leaving variable gets -theta, q gets 0.
+inline void update_reduced_costs(simplex_state& st, int r, int q, double pivot, const pivot_row_work& w) {
+    const double theta = st.d[q] / pivot;
+    for (int j : w.touched)
+        if (st.stat[j] != basis_status::basic && j != q) st.d[j] -= theta * w.arow[j];
+    st.d[st.head[r]] = -theta;
+    st.d[q] = 0.0;
 }
 
 // ---- primal simplex (phase 1: minimize the sum of infeasibilities) -------------
+/// Devex pricing on reduced costs kept up to date from the pivot row
+/// (recomputed from B^{-T} c_B after a refactorization, a change of the
+/// phase-1 costs or a perturbation, and before optimality is declared).
 inline termination primal_simplex(simplex_state& st, const budget& time) {
     std::fill(st.devex.begin(), st.devex.end(), 1.0);
     st.dse_valid = false;
     std::vector<double> phase_cost(st.n + st.m, 0.0);
+    pivot_row_work w(st);
     bool verified = false;
+    bool duals_fresh = false;  // d = c - A^T B^{-T} c_B computed, not updated, for the current basis
+    bool duals_valid = false;  // d is valid for the current basis and costs (fresh or updated)
+    bool duals_phase1 = false; // the costs d is valid for: phase_cost (true) or work_cost
     int degenerate_run = 0;
+    // A fresh factor (a singular basis may have been repaired): values, phase costs and duals anew.
+    auto fresh_factor = [&] {
+        refactor(st);
+        compute_primal(st);
+        std::fill(phase_cost.begin(), phase_cost.end(), 0.0);
+        duals_valid = false;
+    };
     for (;;) {
         if (auto t = st.limit_reached(time); t != termination::not_solved) return t;
-        if (st.factor.updates() >= st.opt.refactor_interval) {
-            refactor(st);
-            compute_primal(st);
+        if (st.factor.updates() >= st.opt.refactor_interval) fresh_factor();
+        bool phase1 = false;
+        const bool costs_changed = refresh_phase1_costs(st, phase_cost, phase1);
+        if (!duals_valid || phase1 != duals_phase1 || (phase1 && costs_changed)) {
+            compute_duals(st, phase1 ? phase_cost : st.work_cost);
+            duals_valid = duals_fresh = true;
+            duals_phase1 = phase1;
         }
-        const bool phase1 = phase1_costs(st, phase_cost);
-        compute_duals(st, phase1 ? phase_cost : st.work_cost);
-        const int q = devex_price(st);
+        int q = devex_price(st);
+        if (q < 0 && !duals_fresh) { // updated reduced costs drift: price again on fresh ones
+            compute_duals(st, phase1 ? phase_cost : st.work_cost);
+            duals_fresh = true;
+            q = devex_price(st);
+        }
         if (q < 0) {
             if (!phase1) return termination::optimal;
             if (!verified) {
-                refactor(st);
-                compute_primal(st);
+                fresh_factor();
                 verified = true;
                 continue;
             }
@@ -74,36 +100,50 @@ inline termination primal_simplex(simplex_state& st, const budget& time) {
         const double theta_max = harris_step_bound(st, alpha, dir, phase1);
         if (!std::isfinite(theta_max) && !std::isfinite(st.up[q] - st.lo[q])) {
             if (!verified) {
-                refactor(st);
-                compute_primal(st);
+                fresh_factor();
                 verified = true;
                 continue;
             }
             if (phase1) return termination::numerical_error;
             return termination::unbounded;
         }
-        verified = false;
         const primal_step step = harris_choose(st, alpha, q, dir, phase1, theta_max);
         const int r = step.r;
         const double theta = step.theta;
+        if (r >= 0) {
+            const vec rho = btran_unit(st, r);
+            pivot_row(st, rho, w);
+            const double row_pivot = st.dot_column(q, rho); // alpha_rq from the row, against the column's
+            if (std::abs(alpha[r] - row_pivot) > pivot_mismatch * (1.0 + std::abs(alpha[r])) &&
+                st.factor.updates() > 0) {
+                fresh_factor();
+                continue;
+            }
+            devex_update(st, r, q, alpha[r], w);
+        }
+        verified = false;
         // Perturb costs against stalling on degenerate vertices.
         degenerate_run = theta == 0.0 ? degenerate_run + 1 : 0;
-        if (!phase1 && !st.perturbed && degenerate_run > st.opt.stall_before_perturbation) perturb_costs(st);
+        const bool perturb = !phase1 && !st.perturbed && degenerate_run > st.opt.stall_before_perturbation;
+        if (perturb) perturb_costs(st);
 
         ++st.stats.iterations;
         ++st.stats.primal_iterations;
         st.x[q] += dir * theta;
         if (theta != 0.0)
             for (int i = 0; i < st.m; ++i) st.x[st.head[i]] -= dir * theta * alpha[i];
-        if (r < 0) { // bound flip of the entering variable
+        if (r < 0) { // bound flip of the entering variable: the basis and the duals stay
             flip_entering(st, q, dir);
-            continue;
+        } else {
+            const int leaving = st.head[r];
+            update_reduced_costs(st, r, q, alpha[r], w);
+            duals_fresh = false;
+            if (phase_cost[leaving] != 0.0) phase_cost[leaving] = 0.0, duals_valid = !phase1 && duals_valid;
+            st.stat[leaving] = step.leave_bound == st.lo[leaving] ? basis_status::at_lower : basis_status::at_upper;
+            st.x[leaving] = step.leave_bound;
+            replace_basic(st, r, q, alpha);
         }
-        const int leaving = st.head[r];
-        devex_update(st, r, q, alpha[r]);
-        st.stat[leaving] = step.leave_bound == st.lo[leaving] ? basis_status::at_lower : basis_status::at_upper;
-        st.x[leaving] = step.leave_bound;
-        replace_basic(st, r, q, alpha);
+        if (perturb) duals_valid = false; // the costs changed under the updated duals
     }
 }
 

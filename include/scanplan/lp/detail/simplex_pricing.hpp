@@ -33,21 +33,6 @@ inline int devex_price(const simplex_state& st) {
     return q;
 }
 
-/// Devex reference weights from pivot row r (q entering with pivot alpha_r);
-/// call before the basis change.
-inline void devex_update(simplex_state& st, int r, int q, double pivot) {
-    const int leaving = st.head[r];
-    const vec rho = btran_unit(st, r);
-    const double wq = st.devex[q];
-    for (int j = 0; j < st.n + st.m; ++j) {
-        if (st.stat[j] == basis_status::basic || j == q) continue;
-        const double a = st.dot_column(j, rho) / pivot;
-        st.devex[j] = std::max(st.devex[j], a * a * wq);
-    }
-    st.devex[leaving] = std::max(wq / (pivot * pivot), 1.0);
-    if (st.devex[leaving] > devex_reset) std::fill(st.devex.begin(), st.devex.end(), 1.0);
-}
-
 // ---- dual: steepest edge ---------------------------------------------------------
 
 /// The leaving row: the largest primal infeasibility^2 / weight; -1 when primal feasible.
@@ -117,6 +102,22 @@ inline void pivot_row(simplex_state& st, const vec& rho, pivot_row_work& w) {
         for (int j = 0; j < st.n + st.m; ++j)
             if (st.stat[j] != basis_status::basic) w.arow[j] = st.dot_column(j, rho), w.touched.push_back(j);
     }
+}
+
+// ---- primal: Devex weights from the pivot row ----------------------------------
+
+/// Devex reference weights from the pivot row (w: rho^T [A -I] with
+/// rho = e_r^T B^{-1}, q entering with pivot alpha_r); call before the basis change.
+inline void devex_update(simplex_state& st, int r, int q, double pivot, const pivot_row_work& w) {
+    const int leaving = st.head[r];
+    const double wq = st.devex[q];
+    for (int j : w.touched) {
+        if (st.stat[j] == basis_status::basic || j == q) continue;
+        const double a = w.arow[j] / pivot;
+        st.devex[j] = std::max(st.devex[j], a * a * wq);
+    }
+    st.devex[leaving] = std::max(wq / (pivot * pivot), 1.0);
+    if (st.devex[leaving] > devex_reset) std::fill(st.devex.begin(), st.devex.end(), 1.0);
 }
 
 } // namespace scanplan::lp::detail
