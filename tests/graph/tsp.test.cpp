@@ -96,22 +96,83 @@ TEST_CASE("solve_tsp with a one-neighbour core prices edges in and proves the br
             for (int k = 0; k + 1 < n - 1; ++k) len += d(perm[k], perm[k + 1]);
             best = std::min(best, len);
         } while (std::next_permutation(perm.begin(), perm.end()));
-        graph::tsp_options opt;
-        opt.core_neighbours = 1;
-        const graph::tsp_result r = graph::solve_tsp(n, d, opt);
-        REQUIRE(r.status == termination::optimal);
-        REQUIRE(static_cast<int>(r.tour.size()) == n);
-        CHECK(r.length == doctest::Approx(best));
-        CHECK(graph::tour_length(r.tour, d) == doctest::Approx(best));
-        CHECK(r.bound == doctest::Approx(best));
-        CHECK(r.root_bound <= best + 1e-6);
-        CHECK(r.core_edges >= n);
-        CHECK(r.core_edges <= n * (n - 1) / 2);
-        CHECK(r.priced_edges <= r.core_edges);
-        CHECK(r.nodes >= 1);
-        priced += r.priced_edges;
+        // With the early join (edges that could improve the start tour join before the
+        // search) and without it (then only the final check brings them in), and from a
+        // start tour without iterated local search (a poorer start, more edges to check).
+        for (const bool early : {true, false})
+            for (const int kicks : {20, 0}) {
+                CAPTURE(early);
+                CAPTURE(kicks);
+                graph::tsp_options opt;
+                opt.core_neighbours = 1;
+                opt.early_join_share = early ? 1e9 : 0.0;
+                opt.kicks_per_city = kicks;
+                const graph::tsp_result r = graph::solve_tsp(n, d, opt);
+                REQUIRE(r.status == termination::optimal);
+                REQUIRE(static_cast<int>(r.tour.size()) == n);
+                CHECK(r.length == doctest::Approx(best));
+                CHECK(graph::tour_length(r.tour, d) == doctest::Approx(best));
+                CHECK(r.bound == doctest::Approx(best));
+                CHECK(r.root_bound <= best + 1e-6);
+                CHECK(r.core_edges >= n);
+                CHECK(r.core_edges <= n * (n - 1) / 2);
+                CHECK(r.priced_edges <= r.core_edges);
+                CHECK(r.nodes >= 1);
+                if (!early) CHECK(r.early_edges == 0);
+                priced += r.priced_edges;
+            }
     }
     CHECK(priced > 0);
+}
+
+TEST_CASE("solve_tsp proves kroA100 with the early join of edges and with the final check growing the core") {
+    // From a plain start tour (no kicks) the root's reduced costs name edges that could
+    // improve it: with the early join they enter before the search, without it the first
+    // search's optimum fails the check and the core grows. Both must prove 21282.
+    const auto optima = test::known_optima("tsplib/");
+    const io::tsp_instance inst = io::read_tsplib(test::data_path("tsplib/kroA100.tsp"));
+    const auto d = [&inst](int i, int j) { return static_cast<double>(inst.distance(i, j)); };
+    for (const bool early : {true, false}) {
+        CAPTURE(early);
+        graph::tsp_options opt;
+        opt.kicks_per_city = 0;
+        opt.early_join_share = early ? 1e9 : 0.0;
+        const graph::tsp_result r = graph::solve_tsp(inst.dimension, d, opt);
+        REQUIRE(r.status == termination::optimal);
+        CHECK(inst.tour_length(r.tour) == static_cast<long long>(optima.at("tsplib/kroA100.tsp")));
+        CHECK(r.bound == doctest::Approx(optima.at("tsplib/kroA100.tsp")));
+        if (early) {
+            CHECK(r.early_edges > 0);
+        } else {
+            CHECK(r.early_edges == 0);
+            CHECK(r.passes > 1);
+        }
+    }
+}
+
+TEST_CASE("iterated local search: a permutation never longer than its start, the known optimum of st70 and eil76") {
+    for (const char* name : {"st70", "eil76"}) {
+        CAPTURE(name);
+        const auto optima = test::known_optima("tsplib/");
+        const std::string file = std::string("tsplib/") + name + ".tsp";
+        const io::tsp_instance inst = io::read_tsplib(test::data_path(file));
+        const auto d = [&inst](int i, int j) { return static_cast<double>(inst.distance(i, j)); };
+        const int n = inst.dimension;
+        std::vector<int> tour = graph::nearest_neighbour_tour(n, d, 0);
+        const double start = graph::tour_length(tour, d);
+        int good = 0;
+        const double len = graph::iterated_local_search(tour, d, 50 * n, 1u, {}, 0.01, [&](const std::vector<int>& t) {
+            ++good;
+            CHECK(static_cast<int>(t.size()) == n);
+        });
+        std::vector<int> sorted = tour;
+        std::sort(sorted.begin(), sorted.end());
+        for (int k = 0; k < n; ++k) REQUIRE(sorted[k] == k);
+        CHECK(len == doctest::Approx(graph::tour_length(tour, d)));
+        CHECK(len <= start);
+        CHECK(good > 0);
+        CHECK(len == doctest::Approx(optima.at(file))); // reached within 50 n kicks (seed 1)
+    }
 }
 
 TEST_CASE("solve_tsp stopped early reports a bound below the known optimum (kroA100, 3 nodes)") {

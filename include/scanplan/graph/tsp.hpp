@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <chrono>
 #include <numeric>
 #include <set>
 #include <string>
@@ -34,6 +35,10 @@ struct tsp_options {
     limits lim{};
     logger log{};
     int core_neighbours = 8;   ///< each city's nearest neighbours start in the core
+    int kicks_per_city = 20;    ///< iterated local search: double-bridge kicks per city for the start tour
+    double good_tour_share = 0.002; ///< local optima within this share of the best give their edges to the core
+    double heuristic_time_share = 0.1; ///< at most this share of the time limit goes to the start tour
+    double early_join_share = 1.0; ///< edges that could improve the start tour join the core before the search when at most this share of it (0: never)
     int price_batch = 200;     ///< most edges added per pricing round
     bool blossoms = true;      ///< separate 2-matching (blossom) inequalities in the branch-and-cut
     mip::mip_options mip{};    ///< branch-and-cut settings (limits are taken from lim)
@@ -47,6 +52,8 @@ struct tsp_result {
     std::int64_t nodes = 0;
     int core_edges = 0;        ///< edges in the final LP
     int priced_edges = 0;      ///< edges added by pricing
+    int early_edges = 0;       ///< edges that joined before the search (they could improve the start tour)
+    int passes = 0;            ///< branch-and-cut passes (another after each failed optimality check)
     int cuts = 0;              ///< subtour cuts found at the root
     double root_bound = 0.0;   ///< subtour LP bound
     double seconds = 0.0;
@@ -110,7 +117,11 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
         res.status = termination::optimal;
         return res;
     }
-    // Incumbent from heuristics: best of a few nearest-neighbour starts, improved.
+    // Incumbent: the best of a few nearest-neighbour starts, improved, then iterated local
+    // search from it; the edges of its good local optima join the core (they are where a
+    // shortest tour is likely to run), with each city's nearest neighbours.
+    std::set<std::pair<int, int>> core_set;
+    auto key = [](int a, int b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
     std::vector<int> best_tour;
     double best_len = lp::inf;
     for (int s = 0; s < std::min(n, 5); ++s) {
@@ -121,9 +132,18 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
             best_tour = t;
         }
     }
-    // Core: nearest neighbours of each city plus the heuristic tour's edges.
-    std::set<std::pair<int, int>> core_set;
-    auto key = [](int a, int b) { return std::make_pair(std::min(a, b), std::max(a, b)); };
+    {
+        const double heuristic_s = opt.lim.time.has_deadline() ? opt.heuristic_time_share * opt.lim.time.remaining_s() : lp::inf;
+        auto stop = [&] { return opt.lim.time.stop_requested() || clock.elapsed_s() >= heuristic_s; };
+        best_len = iterated_local_search(best_tour, d, opt.kicks_per_city * n, opt.mip.seed, stop, opt.good_tour_share,
+                                         [&](const std::vector<int>& t) {
+                                             for (std::size_t k = 0; k < t.size(); ++k)
+                                                 core_set.insert(key(t[k], t[(k + 1) % t.size()]));
+                                         });
+        opt.log(log_level::info, "tsp: start tour " + std::to_string(best_len) + " by iterated local search (" +
+                                     std::to_string(opt.kicks_per_city * n) + " kicks at most, " +
+                                     std::to_string(clock.elapsed_s()) + " s)");
+    }
     for (int i = 0; i < n; ++i) {
         std::vector<int> others;
         for (int j = 0; j < n; ++j)
@@ -218,8 +238,37 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
         }
         res.root_bound = root;
         res.cuts = static_cast<int>(sets.size());
-        // Reduced costs of the edges left out, for the optimality check below.
+        // Reduced costs of the edges left out (root duals), for the optimality check below.
         const detail::edge_pricer pricer(lp, degree, cut_rows, sets);
+        // The edges the optimality check below would ask for against the incumbent (root + rc_e
+        // no more than it, minus one unit for integral costs) join the core now when they are
+        // no more than the core itself (a good start tour), so that the search runs once: the
+        // incumbent only gets shorter, so the check then asks for none of the edges still left
+        // out. Their reduced costs are >= 0, so the root LP stays optimal. More of them (a poor
+        // start) would slow every node; the check then adds those a better tour still needs.
+        {
+            const double target = integral_costs ? best_len - 1.0 + 1e-6 : best_len - 1e-9 * std::max(1.0, best_len);
+            std::vector<std::pair<int, int>> early;
+            for (int u = 0; u < n; ++u)
+                for (int v = u + 1; v < n; ++v)
+                    if (!edge_var.count({u, v}) && root + pricer.reduced_cost(d(u, v), u, v) <= target) early.emplace_back(u, v);
+            if (!early.empty() && static_cast<double>(early.size()) <= opt.early_join_share * static_cast<double>(core.size())) {
+                res.early_edges += static_cast<int>(early.size());
+                std::vector<column_entry> column;
+                for (auto [u, v] : early) {
+                    column.assign({{degree[u], 1.0}, {degree[v], 1.0}});
+                    for (std::size_t k = 0; k < sets.size(); ++k)
+                        if (pricer.crosses(k, u, v)) column.push_back({cut_rows[k], 1.0});
+                    const var xe = lp.add_var(0.0, 1.0, var_type::binary, d(u, v), column);
+                    x.push_back(xe);
+                    edge_var.emplace(std::make_pair(u, v), xe);
+                    core.emplace_back(u, v);
+                    if (d(u, v) != std::round(d(u, v))) integral_costs = false;
+                }
+                opt.log(log_level::info, "tsp: " + std::to_string(early.size()) +
+                                             " edges outside the core could improve the start tour by their root reduced cost; they join the core");
+            }
+        }
 
         // --- branch-and-cut on the core (the model holds the root's cuts) ------------
         mip::mip_options mo = opt.mip;
@@ -234,6 +283,7 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
         // MIP start: the heuristic tour (all its edges are in the core); the other edges start at 0.
         for (int k = 0; k < n; ++k) m.set_start(edge_var.at(key(best_tour[k], best_tour[(k + 1) % n])), 1.0);
         const solution s = solve(m, so);
+        ++res.passes;
         const termination t = s.status();
         res.nodes += s.nodes();
         if (s.has_values()) {
