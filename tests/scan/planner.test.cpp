@@ -649,6 +649,14 @@ TEST_CASE("auto searches the count again, from the best plan so far, while TwoSt
         REQUIRE_FALSE(p.standpoints.empty());
         check_valid_plan(g, p);
         check_stages(p);
+        // LocalSearch may already reach the node's bound (how strong one node's bound is
+        // depends on the LP's path to its optimum): then the count is proven and auto must
+        // skip the second search, and the instance shows nothing more here.
+        REQUIRE(p.stages.size() >= 3);
+        if (p.stages[1].ran && first.bound_standpoints >= p.stages[1].standpoints - 0.5) {
+            CHECK(p.stages.size() == 3);
+            continue;
+        }
         REQUIRE(p.stages.size() >= 4);
         CHECK(p.stages[2].name == "twostep");
         CHECK(p.stages[2].ran);
