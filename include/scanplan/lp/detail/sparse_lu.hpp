@@ -1,0 +1,401 @@
+// Sparse LU of a square matrix (the simplex basis's bump): Markowitz pivots with threshold
+// partial pivoting, and triangular solves that skip zeros, so sparse right-hand sides stay cheap.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace scanplan::lp::detail {
+
+/// P A Q = L U of a square sparse A by right-looking Gaussian elimination. Each step takes
+/// the pivot of least Markowitz cost (r-1)(c-1) among a few columns and rows of least count
+/// (Suhl & Suhl: counts 1, 2, ... in turn, stopping after a few eligible candidates), where an
+/// eligible pivot has |a_ij| >= threshold * max_k |a_kj| over its active column and
+/// |a_ij| >= an absolute tolerance. L (unit diagonal) is kept by columns and by rows, U by
+/// columns and by rows, so that both solves run column-oriented and skip every column whose
+/// multiplier is exactly zero: their cost follows the nonzeros they touch.
+class sparse_lu {
+public:
+    /// Factorizes the square matrix a. Returns false when some step finds no eligible pivot
+    /// (a structurally or numerically singular a); the factors are then unusable.
+    bool factorize(const Eigen::SparseMatrix<double>& a, double pivot_threshold = 0.1,
+                   double absolute_pivot_tolerance = 1e-11) {
+        clear_factors();
+        ok_ = false;
+        if (a.rows() != a.cols()) return false;
+        n_ = static_cast<int>(a.rows());
+        load_active(a);
+        for (int step = 0; step < n_; ++step) {
+            if (columns_.head[0] >= 0 || rows_.head[0] >= 0) return false; // an empty row or column
+            const pivot_choice pivot = find_pivot(pivot_threshold, absolute_pivot_tolerance);
+            if (pivot.row < 0) return false;
+            eliminate(pivot.row, pivot.col);
+        }
+        build_solve_copies();
+        ok_ = true;
+        return true;
+    }
+
+    /// Solves A x = b in place (b given in x); needs a successful factorize.
+    void solve(Eigen::VectorXd& x) const {
+        // L y = P b, column by column in pivot order; y_k ends up in x[pivot_row_[k]].
+        for (int k = 0; k < n_; ++k) {
+            const double y = x[pivot_row_[k]];
+            if (y == 0.0) continue;
+            for (int e = l_col_start_[k]; e < l_col_start_[k + 1]; ++e) x[l_col_row_[e]] -= l_col_value_[e] * y;
+        }
+        // U z = y, column by column in reverse pivot order; z_k replaces y_k.
+        for (int k = n_ - 1; k >= 0; --k) {
+            double& r = x[pivot_row_[k]];
+            if (r == 0.0) continue;
+            const double z = r / pivot_value_[k];
+            r = z;
+            for (int e = u_col_start_[k]; e < u_col_start_[k + 1]; ++e) x[u_col_row_[e]] -= u_col_value_[e] * z;
+        }
+        // x = Q z.
+        scratch_.resize(n_);
+        for (int k = 0; k < n_; ++k) scratch_[pivot_col_[k]] = x[pivot_row_[k]];
+        x.swap(scratch_);
+    }
+
+    /// Solves A^T y = b in place (b given in y); needs a successful factorize.
+    void solve_transposed(Eigen::VectorXd& y) const {
+        // U^T w = Q^T b by the rows of U in pivot order; w_k ends up in y[pivot_col_[k]].
+        for (int k = 0; k < n_; ++k) {
+            double& r = y[pivot_col_[k]];
+            if (r == 0.0) continue;
+            const double w = r / pivot_value_[k];
+            r = w;
+            for (int e = u_row_start_[k]; e < u_row_start_[k + 1]; ++e) y[u_row_col_[e]] -= u_row_value_[e] * w;
+        }
+        // L^T v = w by the rows of L in reverse pivot order; v_k replaces w_k.
+        for (int k = n_ - 1; k >= 0; --k) {
+            const double v = y[pivot_col_[k]];
+            if (v == 0.0) continue;
+            for (int e = l_row_start_[k]; e < l_row_start_[k + 1]; ++e) y[l_row_col_[e]] -= l_row_value_[e] * v;
+        }
+        // y = P^T v.
+        scratch_.resize(n_);
+        for (int k = 0; k < n_; ++k) scratch_[pivot_row_[k]] = y[pivot_col_[k]];
+        y.swap(scratch_);
+    }
+
+    /// Stored entries of L (below the unit diagonal) and U (with its diagonal).
+    std::size_t nonzeros() const { return l_col_row_.size() + u_row_col_.size() + pivot_value_.size(); }
+    int size() const { return n_; }
+    bool valid() const { return ok_; }
+
+private:
+    /// Cancellation results this small are dropped from the active submatrix.
+    static constexpr double drop_tolerance = 1e-14;
+    /// The pivot search stops after this many rows or columns with an eligible pivot.
+    static constexpr int search_limit = 4;
+
+    /// Rows or columns of the active submatrix in doubly linked lists by their count.
+    struct count_lists {
+        std::vector<int> head, next, prev, count;
+        void reset(int n) {
+            head.assign(n + 1, -1);
+            next.assign(n, -1);
+            prev.assign(n, -1);
+            count.assign(n, -1);
+        }
+        void insert(int k, int c) {
+            count[k] = c;
+            prev[k] = -1;
+            next[k] = head[c];
+            if (head[c] >= 0) prev[head[c]] = k;
+            head[c] = k;
+        }
+        void remove(int k) {
+            if (prev[k] >= 0)
+                next[prev[k]] = next[k];
+            else
+                head[count[k]] = next[k];
+            if (next[k] >= 0) prev[next[k]] = prev[k];
+            count[k] = -1;
+        }
+        void move(int k, int c) {
+            remove(k);
+            insert(k, c);
+        }
+    };
+
+    struct pivot_choice {
+        int row = -1, col = -1;
+        long long cost = std::numeric_limits<long long>::max();
+        double ratio = 0.0; ///< |a_ij| / max |a_kj|: the tie-breaker
+    };
+
+    void clear_factors() {
+        n_ = 0;
+        pivot_row_.clear();
+        pivot_col_.clear();
+        pivot_value_.clear();
+        l_col_start_.assign(1, 0);
+        l_col_row_.clear();
+        l_col_value_.clear();
+        u_row_start_.assign(1, 0);
+        u_row_col_.clear();
+        u_row_value_.clear();
+    }
+
+    /// Copies a into the active submatrix (values by columns, patterns by rows as well).
+    void load_active(const Eigen::SparseMatrix<double>& a) {
+        col_row_.resize(n_);
+        col_value_.resize(n_);
+        row_col_.resize(n_);
+        for (int k = 0; k < n_; ++k) {
+            col_row_[k].clear();
+            col_value_[k].clear();
+            row_col_[k].clear();
+        }
+        for (int j = 0; j < n_; ++j)
+            for (Eigen::SparseMatrix<double>::InnerIterator it(a, j); it; ++it) {
+                if (it.value() == 0.0) continue;
+                const int i = static_cast<int>(it.row());
+                col_row_[j].push_back(i);
+                col_value_[j].push_back(it.value());
+                row_col_[i].push_back(j);
+            }
+        columns_.reset(n_);
+        rows_.reset(n_);
+        for (int k = 0; k < n_; ++k) {
+            columns_.insert(k, static_cast<int>(col_row_[k].size()));
+            rows_.insert(k, static_cast<int>(row_col_[k].size()));
+        }
+        col_max_.assign(n_, 0.0);
+        col_max_valid_.assign(n_, 0);
+        stamp_.assign(n_, 0);
+        stamp_position_.assign(n_, 0);
+        stamp_counter_ = 0;
+    }
+
+    /// max |a_ij| over the active column j (cached until the column changes).
+    double column_max(int j) {
+        if (!col_max_valid_[j]) {
+            double m = 0.0;
+            for (double v : col_value_[j]) m = std::max(m, std::abs(v));
+            col_max_[j] = m;
+            col_max_valid_[j] = 1;
+        }
+        return col_max_[j];
+    }
+
+    /// a_ij of the active submatrix (it must be there).
+    double active_value(int i, int j) const {
+        const std::vector<int>& rows = col_row_[j];
+        for (std::size_t e = 0; e < rows.size(); ++e)
+            if (rows[e] == i) return col_value_[j][e];
+        return 0.0;
+    }
+
+    /// Markowitz search over the columns, then the rows, of count 1, 2, ...: the cheapest
+    /// eligible pivot among the first search_limit lines that have one (row -1: none at all).
+    pivot_choice find_pivot(double threshold, double absolute_tolerance) {
+        pivot_choice best;
+        int searched = 0;
+        auto consider = [&](int i, int j, long long cost, double ratio) {
+            if (cost < best.cost || (cost == best.cost && ratio > best.ratio)) best = {i, j, cost, ratio};
+        };
+        for (int count = 1; count <= n_; ++count) {
+            const long long lower_bound = static_cast<long long>(count - 1) * (count - 1);
+            for (int j = columns_.head[count]; j >= 0; j = columns_.next[j]) {
+                const double cmax = column_max(j);
+                bool eligible = false;
+                for (std::size_t e = 0; e < col_row_[j].size(); ++e) {
+                    const double v = std::abs(col_value_[j][e]);
+                    if (v < absolute_tolerance || v < threshold * cmax) continue;
+                    eligible = true;
+                    const int i = col_row_[j][e];
+                    consider(i, j, static_cast<long long>(count - 1) * (rows_.count[i] - 1), v / cmax);
+                }
+                if (eligible && (++searched >= search_limit || best.cost <= lower_bound)) return best;
+            }
+            for (int i = rows_.head[count]; i >= 0; i = rows_.next[i]) {
+                bool eligible = false;
+                for (int j : row_col_[i]) {
+                    const double v = std::abs(active_value(i, j));
+                    const double cmax = column_max(j);
+                    if (v < absolute_tolerance || v < threshold * cmax) continue;
+                    eligible = true;
+                    consider(i, j, static_cast<long long>(count - 1) * (columns_.count[j] - 1), v / cmax);
+                }
+                if (eligible && (++searched >= search_limit || best.cost <= lower_bound)) return best;
+            }
+            // Every line left has count > count, so no candidate there costs less than count^2.
+            if (best.row >= 0 && best.cost <= static_cast<long long>(count) * count) return best;
+        }
+        return best;
+    }
+
+    /// Pivots on a_pq: column q gives L's next column, row p gives U's next row, and
+    /// the rest of the active submatrix gets a_ij -= l_i * u_j (fill-in added, tiny results dropped).
+    void eliminate(int p, int q) {
+        const double pivot = active_value(p, q);
+        pivot_row_.push_back(p);
+        pivot_col_.push_back(q);
+        pivot_value_.push_back(pivot);
+        // Column q leaves the active submatrix; its other entries over the pivot are L's column.
+        const std::size_t l_begin = l_col_row_.size();
+        for (std::size_t e = 0; e < col_row_[q].size(); ++e) {
+            const int i = col_row_[q][e];
+            erase_value(row_col_[i], q);
+            if (i == p) continue;
+            l_col_row_.push_back(i);
+            l_col_value_.push_back(col_value_[q][e] / pivot);
+        }
+        l_col_start_.push_back(static_cast<int>(l_col_row_.size()));
+        col_row_[q].clear();
+        col_value_[q].clear();
+        columns_.remove(q);
+        // Row p leaves; its entries are U's row.
+        const std::size_t u_begin = u_row_col_.size();
+        for (int j : row_col_[p]) {
+            std::vector<int>& rows = col_row_[j];
+            for (std::size_t e = 0; e < rows.size(); ++e)
+                if (rows[e] == p) {
+                    u_row_col_.push_back(j);
+                    u_row_value_.push_back(col_value_[j][e]);
+                    rows[e] = rows.back();
+                    rows.pop_back();
+                    col_value_[j][e] = col_value_[j].back();
+                    col_value_[j].pop_back();
+                    break;
+                }
+        }
+        u_row_start_.push_back(static_cast<int>(u_row_col_.size()));
+        row_col_[p].clear();
+        rows_.remove(p);
+        // The rank-one update of the columns that row p touches.
+        const std::size_t l_end = l_col_row_.size(), u_end = u_row_col_.size();
+        for (std::size_t ue = u_begin; ue < u_end; ++ue) {
+            const int j = u_row_col_[ue];
+            const double u = u_row_value_[ue];
+            std::vector<int>& rows = col_row_[j];
+            std::vector<double>& values = col_value_[j];
+            const std::uint64_t stamp = ++stamp_counter_;
+            for (std::size_t e = 0; e < rows.size(); ++e) {
+                stamp_[rows[e]] = stamp;
+                stamp_position_[rows[e]] = static_cast<int>(e);
+            }
+            bool cancelled = false;
+            for (std::size_t le = l_begin; le < l_end; ++le) {
+                const int i = l_col_row_[le];
+                const double delta = l_col_value_[le] * u;
+                if (stamp_[i] == stamp) {
+                    double& v = values[stamp_position_[i]];
+                    v -= delta;
+                    if (std::abs(v) <= drop_tolerance) cancelled = true;
+                } else {
+                    rows.push_back(i);
+                    values.push_back(-delta);
+                    row_col_[i].push_back(j);
+                }
+            }
+            if (cancelled) drop_tiny_entries(j);
+            col_max_valid_[j] = 0;
+            columns_.move(j, static_cast<int>(rows.size()));
+        }
+        for (std::size_t le = l_begin; le < l_end; ++le) {
+            const int i = l_col_row_[le];
+            rows_.move(i, static_cast<int>(row_col_[i].size()));
+        }
+    }
+
+    /// Removes the entries of column j at most drop_tolerance in magnitude.
+    void drop_tiny_entries(int j) {
+        std::vector<int>& rows = col_row_[j];
+        std::vector<double>& values = col_value_[j];
+        std::size_t kept = 0;
+        for (std::size_t e = 0; e < rows.size(); ++e) {
+            if (std::abs(values[e]) <= drop_tolerance) {
+                erase_value(row_col_[rows[e]], j);
+                continue;
+            }
+            rows[kept] = rows[e];
+            values[kept] = values[e];
+            ++kept;
+        }
+        rows.resize(kept);
+        values.resize(kept);
+    }
+
+    /// Removes one occurrence of value from an unordered list.
+    static void erase_value(std::vector<int>& list, int value) {
+        for (std::size_t e = 0; e < list.size(); ++e)
+            if (list[e] == value) {
+                list[e] = list.back();
+                list.pop_back();
+                return;
+            }
+    }
+
+    /// U by columns (for solve) and L by rows (for solve_transposed) from the factors as
+    /// eliminated (L by columns, U by rows); indices are where the solves keep each value.
+    void build_solve_copies() {
+        std::vector<int> step_of_row(n_), step_of_col(n_);
+        for (int k = 0; k < n_; ++k) step_of_row[pivot_row_[k]] = k, step_of_col[pivot_col_[k]] = k;
+        // U's entry (row step k, column j) goes to column step_of_col[j], indexed by pivot_row_[k].
+        u_col_start_.assign(n_ + 1, 0);
+        for (int j : u_row_col_) ++u_col_start_[step_of_col[j] + 1];
+        for (int k = 0; k < n_; ++k) u_col_start_[k + 1] += u_col_start_[k];
+        u_col_row_.resize(u_row_col_.size());
+        u_col_value_.resize(u_row_col_.size());
+        std::vector<int> fill(u_col_start_.begin(), u_col_start_.end() - 1);
+        for (int k = 0; k < n_; ++k)
+            for (int e = u_row_start_[k]; e < u_row_start_[k + 1]; ++e) {
+                const int to = fill[step_of_col[u_row_col_[e]]]++;
+                u_col_row_[to] = pivot_row_[k];
+                u_col_value_[to] = u_row_value_[e];
+            }
+        // L's entry (row i, column step k) goes to row step_of_row[i], indexed by pivot_col_[k].
+        l_row_start_.assign(n_ + 1, 0);
+        for (int i : l_col_row_) ++l_row_start_[step_of_row[i] + 1];
+        for (int k = 0; k < n_; ++k) l_row_start_[k + 1] += l_row_start_[k];
+        l_row_col_.resize(l_col_row_.size());
+        l_row_value_.resize(l_col_row_.size());
+        fill.assign(l_row_start_.begin(), l_row_start_.end() - 1);
+        for (int k = 0; k < n_; ++k)
+            for (int e = l_col_start_[k]; e < l_col_start_[k + 1]; ++e) {
+                const int to = fill[step_of_row[l_col_row_[e]]]++;
+                l_row_col_[to] = pivot_col_[k];
+                l_row_value_[to] = l_col_value_[e];
+            }
+    }
+
+    // The factors: pivot k is a(pivot_row_[k], pivot_col_[k]) = pivot_value_[k].
+    std::vector<int> pivot_row_, pivot_col_;
+    std::vector<double> pivot_value_;
+    std::vector<int> l_col_start_, l_col_row_;   ///< L by columns (pivot steps), original rows
+    std::vector<double> l_col_value_;
+    std::vector<int> l_row_start_, l_row_col_;   ///< L by rows (pivot steps), pivot columns of the entries' steps
+    std::vector<double> l_row_value_;
+    std::vector<int> u_row_start_, u_row_col_;   ///< U by rows (pivot steps), original columns
+    std::vector<double> u_row_value_;
+    std::vector<int> u_col_start_, u_col_row_;   ///< U by columns (pivot steps), pivot rows of the entries' steps
+    std::vector<double> u_col_value_;
+    mutable Eigen::VectorXd scratch_;            ///< the permuted result (a solve is not reentrant)
+    int n_ = 0;
+    bool ok_ = false;
+
+    // Factorization work space, kept between calls for its memory.
+    std::vector<std::vector<int>> col_row_;      ///< active submatrix by columns: rows ...
+    std::vector<std::vector<double>> col_value_; ///< ... and values
+    std::vector<std::vector<int>> row_col_;      ///< active submatrix by rows: columns (pattern only)
+    count_lists columns_, rows_;                 ///< active columns and rows by count
+    std::vector<double> col_max_;                ///< max |a_ij| of an active column ...
+    std::vector<char> col_max_valid_;            ///< ... while valid
+    std::vector<std::uint64_t> stamp_;           ///< per row: the column update that saw it last ...
+    std::vector<int> stamp_position_;            ///< ... and its position in that column
+    std::uint64_t stamp_counter_ = 0;
+};
+
+} // namespace scanplan::lp::detail
