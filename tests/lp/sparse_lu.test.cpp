@@ -1,7 +1,8 @@
-// Tests of lp/detail/sparse_lu.hpp: known solutions of random sparse systems,
-// fill-free orders found, singular and tiny-pivot matrices refused.
+// Tests of lp/detail/sparse_lu.hpp and of basis_factor on top of it: known solutions
+// of random sparse systems, fill-free orders found, singular matrices refused.
 #include <doctest/doctest.h>
 
+#include <scanplan/lp/detail/basis_factor.hpp>
 #include <scanplan/lp/detail/sparse_lu.hpp>
 
 #include <Eigen/Dense>
@@ -13,6 +14,7 @@
 #include <random>
 #include <vector>
 
+using scanplan::lp::detail::basis_factor;
 using scanplan::lp::detail::sparse_lu;
 using sparse = Eigen::SparseMatrix<double>;
 
@@ -324,6 +326,72 @@ TEST_CASE("threshold pivoting: a small entry of least Markowitz cost is not take
     Eigen::VectorXd y = a.transpose() * x_true;
     lu.solve_transposed(y);
     CHECK(inf_norm(y - x_true) < 1e-13);
+}
+
+TEST_CASE("basis_factor on sparse_lu: ftran and btran match a dense LU of the updated basis") {
+    // Bases with logical-like columns (peeled off as singletons) and a sparse bump,
+    // several eta updates, sparse and dense right-hand sides, against Eigen's FullPivLU.
+    std::mt19937 rng(31);
+    int tested = 0;
+    for (int trial = 0; trial < 30; ++trial) {
+        const int m = 10 + 13 * trial;
+        Eigen::MatrixXd B = Eigen::MatrixXd::Zero(m, m);
+        const std::vector<int> row_of = random_permutation(m, rng);
+        for (int k = 0; k < m; ++k) {
+            if (rng() % 3 == 0) {
+                B(row_of[k], k) = rng() % 2 ? 1.0 : -1.0; // a logical
+            } else {
+                B(row_of[k], k) = mixed_value(rng, 0.5, 20.0);
+                const int extra = 1 + static_cast<int>(rng() % 4);
+                for (int e = 0; e < extra; ++e) B(rng() % m, k) = mixed_value(rng, 1e-2, 1e2);
+            }
+        }
+        if (!full_rank(B) || condition_1(B) > 1e10) continue;
+        ++tested;
+        CAPTURE(trial);
+        basis_factor f;
+        REQUIRE(f.factorize(B.sparseView(), 1e-6));
+        Eigen::MatrixXd current = B;
+        for (int update = 0; update < 6; ++update) {
+            // A sparse entering column replaces the position with the largest |alpha|.
+            const Eigen::VectorXd a = random_vector(m, rng, 4) + Eigen::VectorXd::Unit(m, static_cast<int>(rng() % m));
+            Eigen::VectorXd alpha = a;
+            f.ftran(alpha);
+            int r = 0;
+            for (int i = 1; i < m; ++i)
+                if (std::abs(alpha[i]) > std::abs(alpha[r])) r = i;
+            if (std::abs(alpha[r]) < 1e-6) break;
+            f.update(r, alpha, 1e-14);
+            current.col(r) = a;
+            const Eigen::FullPivLU<Eigen::MatrixXd> dense(current);
+            REQUIRE(dense.rank() == m);
+            for (int nonzeros : {-1, 1, 5}) {
+                const Eigen::VectorXd rhs = random_vector(m, rng, nonzeros);
+                Eigen::VectorXd x = rhs, y = rhs;
+                f.ftran(x);
+                f.btran(y);
+                const Eigen::VectorXd x_dense = dense.solve(rhs);
+                const Eigen::VectorXd y_dense = current.transpose().fullPivLu().solve(rhs);
+                CAPTURE(update);
+                CAPTURE(nonzeros);
+                CHECK(inf_norm(x - x_dense) <= 1e-8 * (1.0 + inf_norm(x_dense)));
+                CHECK(inf_norm(y - y_dense) <= 1e-8 * (1.0 + inf_norm(y_dense)));
+            }
+        }
+    }
+    CHECK(tested >= 20);
+}
+
+TEST_CASE("basis_factor refuses a basis whose bump is singular") {
+    // Two equal structural columns (each with two nonzeros, so both stay in the bump).
+    Eigen::MatrixXd B = Eigen::MatrixXd::Identity(5, 5);
+    B.col(1) << 0.0, 2.0, 1.0, 0.0, 0.0;
+    B.col(2) << 0.0, 2.0, 1.0, 0.0, 0.0;
+    basis_factor f;
+    CHECK_FALSE(f.factorize(B.sparseView(), 1e-6));
+    CHECK_FALSE(f.valid());
+    B(2, 2) = 3.0; // now nonsingular
+    CHECK(f.factorize(B.sparseView(), 1e-6));
 }
 
 } // TEST_SUITE

@@ -1,10 +1,11 @@
-// LU factorization of a simplex basis: column singletons (logicals, mostly)
-// peeled off, Eigen's sparse LU (COLAMD) on the rest, product-form eta updates.
+// LU factorization of a simplex basis: column singletons (logicals, mostly) peeled
+// off, our Markowitz sparse LU (sparse_lu.hpp) on the rest, product-form eta updates.
 #pragma once
+
+#include "sparse_lu.hpp"
 
 #include <Eigen/Dense>
 #include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
 
 #include <cmath>
 #include <cstddef>
@@ -16,7 +17,7 @@ namespace scanplan::lp::detail {
 
 /// B_0 with its column singletons S (distinct rows R_S, e.g. the logicals)
 /// permuted last is [B11 0; B21 D], D diagonal, so only the bump B11 (rows
-/// outside R_S, the other columns) goes to Eigen::SparseLU; B_k^{-1} = E_k
+/// outside R_S, the other columns) goes to sparse_lu; B_k^{-1} = E_k
 /// ... E_1 B_0^{-1} with one eta matrix per basis change since then.
 class basis_factor {
 public:
@@ -73,9 +74,7 @@ public:
             sparse b11(nb, nb);
             b11.setFromTriplets(t11.begin(), t11.end());
             b11.makeCompressed();
-            lu_.analyzePattern(b11);
-            lu_.factorize(b11);
-            if (lu_.info() != Eigen::Success) return false;
+            if (!lu_.factorize(b11)) return false; // no eligible pivot: B11 is singular
         }
         // Residual check: B v = w must give back v for a fixed pseudo-random v.
         std::mt19937 rng(12345u);
@@ -83,7 +82,8 @@ public:
         Eigen::VectorXd v(m_);
         for (int i = 0; i < m_; ++i) v[i] = u(rng);
         Eigen::VectorXd back = b * v;
-        if (!solve_b0(back) || !back.allFinite() || (back - v).lpNorm<Eigen::Infinity>() > accuracy) return false;
+        solve_b0(back);
+        if (!back.allFinite() || (back - v).lpNorm<Eigen::Infinity>() > accuracy) return false;
         ok_ = true;
         return true;
     }
@@ -151,15 +151,14 @@ public:
     }
 
 private:
-    /// B_0 x = r in place (r by rows, x by positions); false when the LU solve fails.
-    bool solve_b0(Eigen::VectorXd& x) const {
+    /// B_0 x = r in place (r by rows, x by positions).
+    void solve_b0(Eigen::VectorXd& x) const {
         const int nb = static_cast<int>(bump_col_.size());
         Eigen::VectorXd& xb = scratch_bump_;
         xb.resize(nb);
         if (nb > 0) {
             for (int c = 0; c < nb; ++c) xb[c] = x[bump_row_[c]];
-            xb = lu_.solve(xb).eval();
-            if (lu_.info() != Eigen::Success) return false;
+            lu_.solve(xb);
         }
         Eigen::VectorXd& out = scratch_full_;
         out.resize(m_);
@@ -171,7 +170,6 @@ private:
             out[k] = r / singleton_value_[k];
         }
         x.swap(out);
-        return true;
     }
 
     /// B_0^T y = r in place (r by positions, y by rows).
@@ -188,7 +186,7 @@ private:
                 const int i = singleton_row_[k];
                 for (auto [c, a] : b21_[i]) rb[c] -= a * out[i];
             }
-            rb = lu_.transpose().solve(rb).eval();
+            lu_.solve_transposed(rb);
             for (int c = 0; c < nb; ++c) out[bump_row_[c]] = rb[c];
         }
         y.swap(out);
@@ -207,7 +205,7 @@ private:
         std::vector<int> index;
         std::vector<double> value;
     };
-    mutable Eigen::SparseLU<sparse, Eigen::COLAMDOrdering<int>> lu_; // transpose() is non-const in Eigen
+    sparse_lu lu_; ///< the bump's LU
     std::vector<eta> etas_;
     std::size_t eta_nonzeros_ = 0;
     int m_ = 0;
