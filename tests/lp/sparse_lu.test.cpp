@@ -151,6 +151,22 @@ bool check_solves(sparse_lu& lu, const Eigen::MatrixXd& a, std::mt19937& rng) {
     return strict;
 }
 
+/// Threshold pivoting's growth, Wilkinson style: column c < n-1 of the unreversed matrix
+/// has d on the diagonal and 1 below it, the last column is all ones (plus a(n-1, n-3) = 1
+/// to make the bottom row dearer). Columns reversed, the search meets column 0 first,
+/// where d (eligible for a threshold <= d) is the only pivot of Markowitz cost 1, and so on
+/// down the chain: the last column grows by (1 + 1/d) per step. cond_1 is only about 400.
+Eigen::MatrixXd growth_matrix(int n, double d) {
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+    for (int j = 0; j + 1 < n; ++j) {
+        a(j, j) = d;
+        a(j + 1, j) = 1.0;
+    }
+    for (int i = 0; i < n; ++i) a(i, n - 1) = 1.0;
+    a(n - 1, n - 3) = 1.0;
+    return a.rowwise().reverse();
+}
+
 bool full_rank(const Eigen::MatrixXd& a) { return a.fullPivLu().rank() == a.rows(); }
 
 } // namespace
@@ -328,6 +344,28 @@ TEST_CASE("threshold pivoting: a small entry of least Markowitz cost is not take
     CHECK(inf_norm(y - x_true) < 1e-13);
 }
 
+TEST_CASE("the pivot threshold is the caller's: growth under 0.11, none under 0.5") {
+    // With threshold 0.1 the chain of pivots d = 0.11 grows the last column by 10 per
+    // step and the solve loses everything; 0.5 refuses those pivots (partial pivoting
+    // on the ones below them) and the solve is exact to rounding.
+    const Eigen::MatrixXd a = growth_matrix(20, 0.11);
+    REQUIRE(condition_1(a) < 1e3);
+    const Eigen::VectorXd x_true = Eigen::VectorXd::LinSpaced(20, 0.5, 1.5);
+    const sparse as = a.sparseView();
+    sparse_lu lu;
+    REQUIRE(lu.factorize(as, 0.1));
+    Eigen::VectorXd x = a * x_true;
+    lu.solve(x);
+    CHECK(inf_norm(x - x_true) > 1e-3); // what the 0.1 threshold risks, and the residual check of basis_factor catches
+    REQUIRE(lu.factorize(as, 0.5));
+    x = a * x_true;
+    lu.solve(x);
+    CHECK(inf_norm(x - x_true) < 1e-14);
+    Eigen::VectorXd y = a.transpose() * x_true;
+    lu.solve_transposed(y);
+    CHECK(inf_norm(y - x_true) < 1e-14);
+}
+
 TEST_CASE("basis_factor on sparse_lu: ftran and btran match a dense LU of the updated basis") {
     // Bases with logical-like columns (peeled off as singletons) and a sparse bump,
     // several eta updates, sparse and dense right-hand sides, against Eigen's FullPivLU.
@@ -380,6 +418,28 @@ TEST_CASE("basis_factor on sparse_lu: ftran and btran match a dense LU of the up
         }
     }
     CHECK(tested >= 20);
+}
+
+TEST_CASE("basis_factor takes the bump again with a stabler threshold when the residual check fails") {
+    // The growth matrix as the whole bump (every column has two or more nonzeros), with
+    // logicals around it: threshold 0.1 fails the residual check, 0.5 passes.
+    const int nb = 20, m = 30;
+    Eigen::MatrixXd B = Eigen::MatrixXd::Zero(m, m);
+    B.topLeftCorner(nb, nb) = growth_matrix(nb, 0.11);
+    for (int k = nb; k < m; ++k) B(k, k) = -1.0;
+    B(nb + 2, 3) = 0.7; // a B21 entry
+    basis_factor f;
+    REQUIRE(f.factorize(B.sparseView(), 1e-6));
+    CHECK(f.pivot_threshold() == 0.5);
+    const Eigen::VectorXd x_true = Eigen::VectorXd::LinSpaced(m, -1.0, 2.0);
+    Eigen::VectorXd x = B * x_true, y = B.transpose() * x_true;
+    f.ftran(x);
+    f.btran(y);
+    CHECK(inf_norm(x - x_true) < 1e-12);
+    CHECK(inf_norm(y - x_true) < 1e-12);
+    // A well-behaved basis gets the first threshold again.
+    REQUIRE(f.factorize(Eigen::MatrixXd::Identity(m, m).sparseView(), 1e-6));
+    CHECK(f.pivot_threshold() == basis_factor::pivot_thresholds[0]);
 }
 
 TEST_CASE("basis_factor refuses a basis whose bump is singular") {

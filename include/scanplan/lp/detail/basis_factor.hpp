@@ -70,23 +70,28 @@ public:
                 else
                     b21_[i].emplace_back(c, it.value());
             }
-        if (nb > 0) {
-            sparse b11(nb, nb);
-            b11.setFromTriplets(t11.begin(), t11.end());
-            b11.makeCompressed();
-            if (!lu_.factorize(b11)) return false; // no eligible pivot: B11 is singular
+        sparse b11(nb, nb);
+        b11.setFromTriplets(t11.begin(), t11.end());
+        b11.makeCompressed();
+        // Threshold pivoting lets entries grow (up to (1 + 1/threshold) per step), so a bump
+        // the LU refuses or whose solve fails the residual check is factorized again with
+        // the next, stabler threshold before B counts as singular.
+        for (double threshold : pivot_thresholds) {
+            if (nb > 0 && !lu_.factorize(b11, threshold)) continue; // no eligible pivot left
+            if (residual_ok(b, accuracy)) {
+                pivot_threshold_ = threshold;
+                ok_ = true;
+                return true;
+            }
+            if (nb == 0) break; // no LU to take again
         }
-        // Residual check: B v = w must give back v for a fixed pseudo-random v.
-        std::mt19937 rng(12345u);
-        std::uniform_real_distribution<double> u(0.5, 1.5);
-        Eigen::VectorXd v(m_);
-        for (int i = 0; i < m_; ++i) v[i] = u(rng);
-        Eigen::VectorXd back = b * v;
-        solve_b0(back);
-        if (!back.allFinite() || (back - v).lpNorm<Eigen::Infinity>() > accuracy) return false;
-        ok_ = true;
-        return true;
+        return false;
     }
+
+    /// Pivot thresholds of the bump's LU, tried in turn (see factorize).
+    static constexpr double pivot_thresholds[] = {0.1, 0.5, 0.9};
+    /// The threshold of the last successful factorization.
+    double pivot_threshold() const { return pivot_threshold_; }
 
     bool valid() const { return ok_; }
     int size() const { return m_; }
@@ -151,6 +156,17 @@ public:
     }
 
 private:
+    /// Residual check: B_0 v = B v must give back v (to `accuracy`) for a fixed pseudo-random v.
+    bool residual_ok(const sparse& b, double accuracy) const {
+        std::mt19937 rng(12345u);
+        std::uniform_real_distribution<double> u(0.5, 1.5);
+        Eigen::VectorXd v(m_);
+        for (int i = 0; i < m_; ++i) v[i] = u(rng);
+        Eigen::VectorXd back = b * v;
+        solve_b0(back);
+        return back.allFinite() && (back - v).lpNorm<Eigen::Infinity>() <= accuracy;
+    }
+
     /// B_0 x = r in place (r by rows, x by positions).
     void solve_b0(Eigen::VectorXd& x) const {
         const int nb = static_cast<int>(bump_col_.size());
@@ -208,6 +224,7 @@ private:
     sparse_lu lu_; ///< the bump's LU
     std::vector<eta> etas_;
     std::size_t eta_nonzeros_ = 0;
+    double pivot_threshold_ = 0.0;
     int m_ = 0;
     bool ok_ = false;
 };
