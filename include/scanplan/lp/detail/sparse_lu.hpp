@@ -18,9 +18,10 @@ namespace scanplan::lp::detail {
 /// the pivot of least Markowitz cost (r-1)(c-1) among a few columns and rows of least count
 /// (Suhl & Suhl: counts 1, 2, ... in turn, stopping after a few eligible candidates), where an
 /// eligible pivot has |a_ij| >= threshold * max_k |a_kj| over its active column and
-/// |a_ij| >= an absolute tolerance. L (unit diagonal) is kept by columns and by rows, U by
-/// columns and by rows, so that both solves run column-oriented and skip every column whose
-/// multiplier is exactly zero: their cost follows the nonzeros they touch.
+/// |a_ij| >= an absolute tolerance. L (unit diagonal) and U are each kept by columns and by
+/// rows, so that every triangular solve runs by the columns of the factor it applies (the
+/// rows of U and L are the columns of U^T and L^T) and skips each column whose multiplier
+/// is exactly zero: its cost follows the nonzeros it touches, plus one pass over the pivots.
 class sparse_lu {
 public:
     /// Factorizes the square matrix a. Returns false when some step finds no eligible pivot
