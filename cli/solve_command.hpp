@@ -21,13 +21,15 @@ namespace scanplan::cli {
 
 inline constexpr const char* solve_usage =
     "usage: scanplan solve FILE.mps[.gz] [--time-limit S] [--json] [--relax] [--quiet] [--no-knapsack-cuts]\n"
+    "                     [--no-cmir-cuts]\n"
     "  Solves an LP or MIP given in MPS format (fixed or free, optionally gzipped).\n"
     "  MIPs are solved by branch-and-cut, with a progress log (to stderr with --json).\n"
     "  --time-limit S  stop after S seconds (status time_limit)\n"
     "  --json          print one JSON object instead of the summary\n"
     "  --relax         solve the LP relaxation of a model with integer columns\n"
     "  --quiet         no progress log\n"
-    "  --no-knapsack-cuts  no lifted knapsack cover cuts (mip_options::knapsack_cuts off)\n";
+    "  --no-knapsack-cuts  no lifted knapsack cover cuts (mip_options::knapsack_cuts off)\n"
+    "  --no-cmir-cuts      no complemented mixed-integer rounding cuts (mip_options::cmir_cuts off)\n";
 
 /// First lines of the text summary: the model and the status.
 inline void print_header(const std::string& path, const lp::lp_problem& problem, termination t) {
@@ -56,6 +58,7 @@ inline int solve_mip(const lp::lp_problem& problem, const std::string& path, con
     opt.lim.time = budget::after_seconds(a.number("--time-limit", std::numeric_limits<double>::infinity(), true), &stop);
     const bool json = a.has("--json");
     if (a.has("--no-knapsack-cuts")) opt.knapsack_cuts = false;
+    if (a.has("--no-cmir-cuts")) opt.cmir_cuts = false;
     if (!a.has("--quiet"))
         opt.log.sink = [json](std::string_view line) { (json ? std::cerr : std::cout) << line << std::endl; };
     mip::branch_and_cut<> solver(problem, opt);
@@ -71,6 +74,7 @@ inline int solve_mip(const lp::lp_problem& problem, const std::string& path, con
         j["cuts"] = st.cuts;
         j["gomory"] = st.gomory;
         j["knapsack_covers"] = st.knapsack_covers;
+        j["cmir"] = st.cmir;
         if (st.root_solved) j["root_bound"] = st.root_bound;
         std::cout << j.dump() << "\n";
     } else {
@@ -78,10 +82,10 @@ inline int solve_mip(const lp::lp_problem& problem, const std::string& path, con
         if (has) std::printf("objective   %.12g\n", solver.objective());
         std::printf("bound       %.12g\n", solver.bound());
         if (has) std::printf("gap         %.6f%%\n", 100.0 * solver.gap());
-        std::printf("nodes       %lld, LP iterations %lld, cuts %lld (Gomory %lld, knapsack covers %lld)\n",
+        std::printf("nodes       %lld, LP iterations %lld, cuts %lld (Gomory %lld, knapsack covers %lld, c-MIR %lld)\n",
                     static_cast<long long>(st.nodes), static_cast<long long>(st.lp_iterations),
                     static_cast<long long>(st.cuts), static_cast<long long>(st.gomory),
-                    static_cast<long long>(st.knapsack_covers));
+                    static_cast<long long>(st.knapsack_covers), static_cast<long long>(st.cmir));
         std::printf("time        %.3f s\n", st.seconds);
     }
     if (is_limit(t) && has) return exit_stopped;
@@ -89,7 +93,7 @@ inline int solve_mip(const lp::lp_problem& problem, const std::string& path, con
 }
 
 inline int solve_command(int argc, char** argv, const std::atomic<bool>& stop) {
-    args a(argc, argv, 2, {"--time-limit"}, {"--json", "--relax", "--quiet", "--no-knapsack-cuts", "--help"});
+    args a(argc, argv, 2, {"--time-limit"}, {"--json", "--relax", "--quiet", "--no-knapsack-cuts", "--no-cmir-cuts", "--help"});
     if (a.has("--help")) {
         std::cout << solve_usage;
         return exit_ok;

@@ -1,12 +1,15 @@
 // Tests of mip/detail/cmir.hpp against brute force: on random small mixed-integer sets (rows, bounded
 // integers, continuous columns with simple and variable upper bounds) every c-MIR cut holds at every integer
 // assignment for the best continuous completion (an LP), and cuts off the LP point it came from; a
-// hand-made flow cover.
+// hand-made flow cover; and the driver with and without the cuts proving MIPLIB 3 optima.
 #include <doctest/doctest.h>
 
+#include <scanplan/io/mps.hpp>
 #include <scanplan/lp/simplex.hpp>
 #include <scanplan/mip.hpp>
 #include <scanplan/mip/detail/cmir.hpp>
+
+#include "../support/known_answers.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -315,4 +318,58 @@ TEST_CASE("a single-node flow with variable upper bounds gives the flow cover y1
     CHECK(found);
 }
 
+TEST_CASE("with and without c-MIR cuts the driver proves the known MIPLIB 3 optima") {
+    const auto optima = test::known_optima("miplib3/");
+    for (const std::string file : {"miplib3/p0033.mps.gz", "miplib3/lseu.mps.gz", "miplib3/mod008.mps.gz",
+                                   "miplib3/egout.mps.gz", "miplib3/flugpl.mps.gz", "miplib3/gt2.mps.gz",
+                                   "miplib3/khb05250.mps.gz", "miplib3/vpm1.mps.gz"}) {
+        CAPTURE(file);
+        const lp::lp_problem p = io::read_mps(test::data_path(file));
+        double root_off = 0.0, root_on = 0.0;
+        for (const bool cmir : {false, true}) {
+            mip::mip_options o;
+            o.cmir_cuts = cmir;
+            mip::branch_and_cut<> bc(p, o);
+            REQUIRE(bc.solve() == termination::optimal);
+            const double scale = std::max(1.0, std::abs(optima.at(file)));
+            CHECK(std::abs(bc.objective() - optima.at(file)) <= std::max(1e-6 * scale, test::known_units("miplib3/").at(file)));
+            CHECK(bc.bound() == doctest::Approx(bc.objective()));
+            const auto& st = bc.statistics();
+            CHECK((st.cmir > 0) == cmir); // mixed-integer rows: the cuts are found
+            CHECK(st.cmir_tree <= st.cmir);
+            (cmir ? root_on : root_off) = st.root_bound;
+        }
+        MESSAGE("root bound without c-MIR cuts ", root_off, ", with ", root_on);
+    }
+}
+
+} // TEST_SUITE
+
+namespace {
+
+/// The driver with c-MIR cuts (the default) proves the known optimum of `file`.
+void check_with_cmir(const std::string& file) {
+    const auto optima = test::known_optima("miplib3/");
+    const lp::lp_problem p = io::read_mps(test::data_path(file));
+    mip::branch_and_cut<> bc(p);
+    REQUIRE(bc.solve() == termination::optimal);
+    const double scale = std::max(1.0, std::abs(optima.at(file)));
+    CHECK(std::abs(bc.objective() - optima.at(file)) <= std::max(1e-6 * scale, test::known_units("miplib3/").at(file)));
+    CHECK(bc.bound() == doctest::Approx(bc.objective()));
+    CHECK(bc.statistics().cmir > 0);
+    MESSAGE(file, ": root bound ", bc.statistics().root_bound, ", c-MIR cuts ", bc.statistics().cmir, ", nodes ",
+            bc.statistics().nodes, ", ", bc.statistics().seconds, " s");
+}
+
+} // namespace
+
+// Without c-MIR cuts the driver does not prove these within minutes (bench/mip), with them in seconds.
+TEST_SUITE("mip.cmir") {
+TEST_CASE("with c-MIR cuts the driver proves MIPLIB 3 pp08a") { check_with_cmir("miplib3/pp08a.mps.gz"); }
+TEST_CASE("with c-MIR cuts the driver proves MIPLIB 3 gesa2") { check_with_cmir("miplib3/gesa2.mps.gz"); }
+} // TEST_SUITE
+
+// fixnet6 takes minutes even with the cuts (181 s here, 55 000 nodes): long only.
+TEST_SUITE("long") {
+TEST_CASE("mip.cmir: with c-MIR cuts the driver proves MIPLIB 3 fixnet6") { check_with_cmir("miplib3/fixnet6.mps.gz"); }
 } // TEST_SUITE

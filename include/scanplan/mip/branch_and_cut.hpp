@@ -10,6 +10,7 @@
 #include "branching.hpp"
 #include "cut_loop.hpp"
 #include "cut_pool.hpp"
+#include "detail/cmir.hpp"
 #include "detail/gomory.hpp"
 #include "detail/knapsack_cover.hpp"
 #include "detail/node_queue.hpp"
@@ -36,6 +37,7 @@
 #include <span>
 #include <tuple>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace scanplan::mip {
@@ -81,7 +83,11 @@ public:
         is_int_.assign(n_, 0);
         for (int j = 0; j < n_; ++j) is_int_[j] = prob_.col_kind[j] == lp::var_kind::integer;
         domain_ = node_domain(prob_, is_int_, opt_.tol.integrality);
-        knapsacks_ = knapsack_separator(prob_, is_int_, opt_.tol.integrality);
+        {
+            const auto [lo, up] = rounded_bounds(prob_, is_int_, opt_.tol.integrality);
+            knapsacks_ = detail::knapsack_cover_separator(prob_, lo, up, is_int_);
+            cmir_ = detail::cmir_separator(prob_, lo, up, is_int_);
+        }
         locks_ = compute_locks(prob_);
         integral_objective_ = has_integral_objective(prob_, is_int_);
         pseudocosts_ = pseudocost_table(n_);
@@ -160,17 +166,18 @@ private:
         if (integral_objective_) return incumbent_value_ - 1.0 + std::max(tol, opt_.tol.integrality);
         return incumbent_value_ - tol;
     }
-    /// The knapsacks of the rows over the problem's bounds (integer columns rounded inwards as in
-    /// node_domain): global, so their cover cuts are valid at every node.
-    static detail::knapsack_cover_separator knapsack_separator(const lp::lp_problem& p, const std::vector<char>& is_int,
-                                                               double integrality_tol) {
+    /// The problem's bounds with integer columns rounded inwards (as in node_domain): the global bounds
+    /// the knapsack and c-MIR separators read, so that their cuts are valid at every node.
+    static std::pair<std::vector<double>, std::vector<double>> rounded_bounds(const lp::lp_problem& p,
+                                                                              const std::vector<char>& is_int,
+                                                                              double integrality_tol) {
         std::vector<double> lo = p.col_lower, up = p.col_upper;
         for (std::size_t j = 0; j < lo.size(); ++j)
             if (is_int[j]) {
                 lo[j] = std::ceil(lo[j] - integrality_tol);
                 up[j] = std::floor(up[j] + integrality_tol);
             }
-        return detail::knapsack_cover_separator(p, lo, up, is_int);
+        return {std::move(lo), std::move(up)};
     }
     bool is_integral_value(double v) const { return std::abs(v - std::round(v)) <= opt_.tol.integrality; }
 
@@ -387,6 +394,7 @@ private:
         lp_ = std::make_unique<Lp>(prob_, opt_.lp);
         domain_.attach(*lp_, prob_);
         for (auto& e : pool_.entries()) e.lp_row = -1; // re-applied when violated (cuts and lazy rows of an earlier solve)
+        cut_loop_.restart();
         queue_.clear();
         selections_ = 0;
         unproven_ = false;
@@ -446,6 +454,7 @@ private:
     std::vector<heuristic> heuristics_;
     cut_pool pool_;
     detail::knapsack_cover_separator knapsacks_;
+    detail::cmir_separator cmir_;
     pseudocost_table pseudocosts_;
 
     detail::node_queue<node> queue_;
@@ -465,7 +474,7 @@ private:
     termination status_ = termination::not_solved;
     mip_statistics stats_{};
     search_log log_;
-    cut_loop<Lp> cut_loop_{opt_, is_int_, pool_, separation_, knapsacks_, stats_}; ///< after the members it references
+    cut_loop<Lp> cut_loop_{opt_, is_int_, pool_, separation_, knapsacks_, cmir_, stats_}; ///< after the members it references
 };
 
 } // namespace scanplan::mip

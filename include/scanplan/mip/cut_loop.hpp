@@ -1,5 +1,5 @@
-// The cut loop of one node: solve the LP, enforce lazy constraints at integral
-// points, separate cuts (Gomory cuts at the root, knapsack covers) at fractional ones, until nothing is added.
+// The cut loop of one node: solve the LP, enforce lazy constraints at integral points, separate cuts
+// (Gomory cuts at the root, knapsack covers, c-MIR) at fractional ones, until nothing is added.
 #pragma once
 
 #include "../core/error.hpp"
@@ -7,6 +7,7 @@
 #include "../core/status.hpp"
 #include "cut_admission.hpp"
 #include "cut_pool.hpp"
+#include "detail/cmir.hpp"
 #include "detail/gomory.hpp"
 #include "detail/knapsack_cover.hpp"
 #include "options.hpp"
@@ -31,8 +32,9 @@ template <class Lp>
 class cut_loop {
 public:
     cut_loop(const mip_options& opt, const std::vector<char>& is_int, cut_pool& pool, separation& sep,
-             const detail::knapsack_cover_separator& knapsacks, mip_statistics& stats)
-        : opt_(opt), is_int_(is_int), pool_(pool), sep_(sep), knapsacks_(knapsacks), stats_(stats) {}
+             const detail::knapsack_cover_separator& knapsacks, const detail::cmir_separator& cmir,
+             mip_statistics& stats)
+        : opt_(opt), is_int_(is_int), pool_(pool), sep_(sep), knapsacks_(knapsacks), cmir_(cmir), stats_(stats) {}
 
     /// Solves the LP at the current bounds with separation rounds (opt.root_cut_rounds at depth 0,
     /// opt.node_cut_rounds elsewhere, fewer on tailing off). Stops early once the LP reaches
@@ -72,6 +74,9 @@ public:
                 // Cuts below the root stay in the LP (only the root drops slack rows): a budget keeps it small.
                 if (opt_.knapsack_cuts && (depth == 0 || stats_.knapsack_tree < opt_.knapsack_tree_cuts))
                     added += knapsack_round(lp, pt.x, depth); // reads x only, not the tableau
+                if (opt_.cmir_cuts &&
+                    (depth == 0 || (stats_.cmir_tree < opt_.cmir_tree_cuts && cmir_misses_ < opt_.cmir_tree_misses)))
+                    added += cmir_round(lp, pt.x, depth); // so does this
                 ++rounds;
                 if (depth == 0 && opt_.log.enabled(log_level::detail)) {
                     char buf[160];
@@ -87,6 +92,9 @@ public:
             if (added == 0) return pt;
         }
     }
+
+    /// Forgets what the loop learnt during an earlier solve (the c-MIR miss streak below the root).
+    void restart() { cmir_misses_ = 0; }
 
     /// Takes the cuts (not lazy rows) that are slack at the LP optimum out of
     /// the LP (n structural columns); they stay in the pool and come back when violated.
@@ -135,14 +143,28 @@ private:
         if (depth > 0) stats_.knapsack_tree += stats_.cuts - before;
         return added;
     }
+    int cmir_round(Lp& lp, const std::vector<double>& x, int depth) {
+        cut_sink sink;
+        for (auto& c : cmir_.separate(x, opt_.cmir_per_round)) sink.add(std::move(c));
+        const std::int64_t before = stats_.cuts;
+        const int added = admit(lp, sink, x, false);
+        stats_.cmir += stats_.cuts - before;
+        if (depth > 0) {
+            stats_.cmir_tree += stats_.cuts - before;
+            cmir_misses_ = stats_.cuts > before ? 0 : cmir_misses_ + 1;
+        }
+        return added;
+    }
 
     const mip_options& opt_;
     const std::vector<char>& is_int_;
     cut_pool& pool_;
     separation& sep_;
     const detail::knapsack_cover_separator& knapsacks_;
+    const detail::cmir_separator& cmir_;
     mip_statistics& stats_;
     bool empty_infeasible_ = false;
+    int cmir_misses_ = 0; ///< c-MIR rounds below the root in a row that added no cut
 };
 
 } // namespace scanplan::mip

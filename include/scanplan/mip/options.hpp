@@ -28,6 +28,10 @@ struct mip_options {
     bool knapsack_cuts = true;       ///< lifted knapsack cover cuts from the model's rows
     int knapsack_per_round = 100;    ///< at most this many knapsack cover cuts per round
     int knapsack_tree_cuts = 200;    ///< below the root, knapsack rounds stop once this many were added there (0: root only)
+    bool cmir_cuts = true;           ///< complemented mixed-integer rounding cuts from aggregated model rows
+    int cmir_per_round = 50;         ///< at most this many c-MIR cuts per round
+    int cmir_tree_cuts = 20;         ///< below the root, c-MIR rounds stop once this many were added there (0: root only)
+    int cmir_tree_misses = 10;       ///< ... or once this many c-MIR rounds in a row there added none
 
     int best_estimate_interval = 0; ///< with an incumbent, every k-th node by best estimate (0: only before the first)
     int reliability = 4;             ///< pseudocost observations that make a variable reliable
@@ -43,11 +47,13 @@ struct mip_options {
 struct mip_statistics {
     std::int64_t nodes = 0;
     std::int64_t lp_iterations = 0;
-    std::int64_t cuts = 0;          ///< cut rows added to the LP (separators and Gomory)
+    std::int64_t cuts = 0;          ///< cut rows added to the LP (separators, Gomory, knapsack covers, c-MIR)
     std::int64_t lazy = 0;          ///< lazy constraint rows added by enforce()
     std::int64_t gomory = 0;          ///< of `cuts`: Gomory mixed-integer cuts
     std::int64_t knapsack_covers = 0; ///< of `cuts`: lifted knapsack cover cuts
     std::int64_t knapsack_tree = 0;   ///< of `knapsack_covers`: added below the root
+    std::int64_t cmir = 0;            ///< of `cuts`: complemented mixed-integer rounding cuts
+    std::int64_t cmir_tree = 0;       ///< of `cmir`: added below the root
     std::int64_t strong_branchings = 0;
     std::int64_t incumbents = 0;
     std::int64_t reduced_cost_fixings = 0;
