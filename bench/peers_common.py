@@ -260,8 +260,9 @@ def run_benchmark(title, instances, known, sides, args, extra_cols=None, notes=(
     return 1 if wrong else 0
 
 
-def scanplan_solve(prog, path, limit, command="solve"):
-    """Wall seconds of `scanplan solve FILE --json --quiet --time-limit L`, its status and objective."""
+def scanplan_solve(prog, path, limit, command="solve", details=None):
+    """Wall seconds of `scanplan solve FILE --json --quiet --time-limit L`, its status and objective.
+    With `details` (a dict), its JSON object is also stored there under path."""
     cmd = [prog, command, path, "--json", "--quiet", "--time-limit", f"{limit:g}"]
     sec, out, err, killed = run_timed(cmd, limit * 1.5 + 30)
     if killed:
@@ -271,6 +272,8 @@ def scanplan_solve(prog, path, limit, command="solve"):
         j = json.loads(out.strip().splitlines()[-1])
     except Exception:
         return sec, "error", None
+    if details is not None:
+        details[path] = j
     obj = j.get("objective") if command == "solve" else j.get("length")
     return sec, j.get("status", "error"), obj
 

@@ -37,10 +37,38 @@ def main():
     known = pc.known_optima("miplib3/")
     files = args.instances or sorted(glob.glob(os.path.join(pc.DATA, "miplib3", "*.mps.gz")))
     instances = pc.instances_with_optima(files, known)
-    sides = [("scanplan", lambda i: pc.scanplan_solve(prog, i["path"], args.time_limit)),
-             ("cbc", lambda i: cbc_solve(i["path"], args.time_limit))]
+    # scanplan's nodes and root bound (of its last run per instance) go to two more columns, and to the log
+    # as "#   KEY: scanplan-search nodes N root_bound R" lines, read back by --from-log.
+    details = {}
+    if args.from_log:
+        pat = re.compile(r"^#   (\S+): scanplan-search nodes (\S+) root_bound (\S+)$")
+        with open(args.from_log) as f:
+            for line in f:
+                m = pat.match(line.rstrip("\n"))
+                if m:
+                    details[os.path.join(pc.DATA, m.group(1))] = {"nodes": m.group(2), "root_bound": m.group(3)}
+
+    def scanplan_side(i):
+        r = pc.scanplan_solve(prog, i["path"], args.time_limit, details=details)
+        j = details.get(i["path"], {})
+        print(f"#   {i['key']}: scanplan-search nodes {j.get('nodes', '-')} root_bound {fmt_bound(j.get('root_bound'))}",
+              file=sys.stderr, flush=True)
+        return r
+
+    def detail(name):
+        return lambda i: str(details.get(i["path"], {}).get(name, "-"))
+
+    sides = [("scanplan", scanplan_side), ("cbc", lambda i: cbc_solve(i["path"], args.time_limit))]
+    extra = [("scanplan nodes", detail("nodes")), ("scanplan root bound", lambda i: fmt_bound(details.get(i["path"], {}).get("root_bound")))]
     return pc.run_benchmark("bench/mip: scanplan solve (branch-and-cut) vs CBC 2.10 (cbc FILE -sec L -threads 1 -solve)",
-                            instances, known, sides, args)
+                            instances, known, sides, args, extra_cols=extra)
+
+
+def fmt_bound(v):
+    """A root bound as the table prints it: 10 significant digits, '-' when absent."""
+    if v is None or v == "-":
+        return "-"
+    return f"{float(v):.10g}"
 
 
 if __name__ == "__main__":
