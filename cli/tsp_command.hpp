@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <iostream>
 #include <limits>
+#include <vector>
 
 namespace scanplan::cli {
 
@@ -37,7 +38,18 @@ inline int tsp_command(int argc, char** argv, const std::atomic<bool>& stop) {
     const bool json = a.has("--json");
     if (!a.has("--quiet"))
         opt.log.sink = [json](std::string_view line) { (json ? std::cerr : std::cout) << line << std::endl; };
-    const auto dist = [&inst](int i, int j) { return static_cast<double>(inst.distance(i, j)); };
+    // The search asks for distances many millions of times (pricing, local search): up to 4,000
+    // cities they come from a table (64 MB at most), beyond from the instance's formula.
+    const int n = inst.dimension;
+    std::vector<int> table;
+    if (n <= 4000) {
+        table.resize(static_cast<std::size_t>(n) * static_cast<std::size_t>(n));
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) table[static_cast<std::size_t>(i) * n + j] = inst.distance(i, j);
+    }
+    const auto dist = [&inst, &table, n](int i, int j) {
+        return static_cast<double>(table.empty() ? inst.distance(i, j) : table[static_cast<std::size_t>(i) * n + j]);
+    };
     const graph::tsp_result r = graph::solve_tsp(inst.dimension, dist, opt);
     if (json) {
         nlohmann::json j;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -225,4 +226,81 @@ TEST_CASE("subtour separator in branch_and_cut: 9 and 10 scattered cities equal 
         solve_and_compare(c, true, false);
         solve_and_compare(c, false, false);
     }
+}
+
+namespace {
+
+/// A random 2-factor of the complete graph on n nodes (n >= 3): disjoint cycles of at least
+/// three nodes covering every node, as edge indices of complete_graph(n).
+std::vector<int> random_two_factor(int n, std::mt19937& rng) {
+    std::vector<int> perm(n);
+    std::iota(perm.begin(), perm.end(), 0);
+    std::shuffle(perm.begin(), perm.end(), rng);
+    const auto e = complete_graph(n);
+    std::vector<int> edges;
+    int start = 0;
+    while (start < n) {
+        int len = n - start;
+        if (len >= 6 && rng() % 2 == 0) len = 3 + static_cast<int>(rng() % static_cast<unsigned>(len - 5)); // leaves >= 3
+        for (int k = 0; k < len; ++k)
+            edges.push_back(edge_index(e, perm[start + k], perm[start + (k + 1) % len]));
+        start += len;
+    }
+    return edges;
+}
+
+} // namespace
+
+TEST_CASE("subtour separator finds a violated cut exactly when one exists (every shore enumerated), 1-edges shrunk") {
+    // Points with every degree 2: convex combinations of random 2-factors, often with edges at 1
+    // (shared by every factor) that shrink_one_edges contracts. Brute force over all shores S
+    // (node 0 outside) gives the minimum x(delta(S)); the separator must cut exactly when it is
+    // below 2 - tol, and only with violated cuts.
+    std::mt19937 rng(2027);
+    int violated_points = 0, shrunk_violated = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+        const int n = 4 + static_cast<int>(rng() % 7); // 4..10
+        const auto e = complete_graph(n);
+        std::vector<double> x(e.size(), 0.0);
+        const int factors = 1 + static_cast<int>(rng() % 3);
+        const std::vector<int> base = random_two_factor(n, rng);
+        std::vector<double> weight(static_cast<std::size_t>(factors));
+        double total = 0.0;
+        for (double& w : weight) total += (w = 1.0 + static_cast<double>(rng() % 4));
+        for (int f = 0; f < factors; ++f) {
+            std::vector<int> edges = base;
+            if (f > 0) { // another 2-factor sharing part of the first: re-route a random segment
+                edges = random_two_factor(n, rng);
+                if (rng() % 2 == 0) edges = base; // identical factors keep 1-edges
+            }
+            for (int k : edges) x[k] += weight[f] / total;
+        }
+        double min_cut = 1e300;
+        for (unsigned mask = 1; mask < (1u << (n - 1)); ++mask) {
+            double cut = 0.0;
+            for (std::size_t k = 0; k < e.size(); ++k) {
+                const bool iu = e[k].first > 0 && (mask >> (e[k].first - 1)) & 1u;
+                const bool iv = e[k].second > 0 && (mask >> (e[k].second - 1)) & 1u;
+                if (iu != iv) cut += x[k];
+            }
+            min_cut = std::min(min_cut, cut);
+        }
+        graph::subtour_separator sep(n, e);
+        mip::cut_sink sink;
+        sep.separate({x, false, 0}, sink);
+        CAPTURE(trial);
+        CAPTURE(n);
+        CAPTURE(min_cut);
+        const bool violated = min_cut < 2.0 - tolerances{}.cut_violation;
+        CHECK(violated == !sink.empty());
+        for (const mip::cut& c : sink.cuts()) CHECK(c.violation(x) > tolerances{}.cut_violation);
+        if (violated) ++violated_points;
+        std::vector<graph::weighted_edge> w;
+        for (std::size_t k = 0; k < e.size(); ++k) w.push_back({e[k].first, e[k].second, x[k]});
+        const bool connected = graph::components(n, w, sep.support_threshold()).size() == 1;
+        if (violated && connected && std::any_of(x.begin(), x.end(), [](double v) { return v >= 1.0 - 1e-9; }))
+            ++shrunk_violated; // found through the shrunk graph's minimum cut
+    }
+    CHECK(violated_points > 300); // both outcomes are exercised, many through a shrunk graph
+    CHECK(shrunk_violated > 100);
 }

@@ -9,6 +9,8 @@
 #include "detail/cut_rows.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <numeric>
 #include <set>
 #include <span>
 #include <string>
@@ -32,7 +34,9 @@ namespace scanplan::graph {
 ///  - separate: the components of the support graph (x > support_threshold(),
 ///    tol.integrality by default) give one cut each when there are several;
 ///    otherwise one exact global minimum cut (Stoer-Wagner) of the weights x,
-///    added when x(delta(S)) < 2 - tol.cut_violation.
+///    added when x(delta(S)) < 2 - tol.cut_violation, on the graph with the
+///    edges of x_e = 1 shrunk when every node has degree 2 at the point
+///    (shrink_one_edges: no violated cut is lost).
 /// cut_sets() lists the node set S of every distinct cut produced (a cut and
 /// its complement count once), in order of production, so a column-generation
 /// pricer can give a new edge {u, v} its coefficient in old cuts: 1 when it
@@ -92,8 +96,20 @@ public:
         std::vector<weighted_edge> support;
         for (const weighted_edge& e : w)
             if (e.w > support_threshold_) support.push_back(e);
-        const cut_side c = global_min_cut(n_, support);
-        if (c.value < 2.0 - tol_.cut_violation && violated(c.side, p.x)) emit(c.side, sink);
+        const std::vector<int> shrunk = shrink_one_edges(w);
+        const int k = 1 + *std::max_element(shrunk.begin(), shrunk.end());
+        if (k < 2) return; // the 1-edges form a spanning path or cycle: no cut is violated
+        std::vector<weighted_edge> between;
+        for (const weighted_edge& e : support)
+            if (shrunk[e.u] != shrunk[e.v]) between.push_back({shrunk[e.u], shrunk[e.v], e.w});
+        const cut_side c = global_min_cut(k, between);
+        if (c.value >= 2.0 - tol_.cut_violation) return;
+        std::vector<char> in_side(static_cast<std::size_t>(k), 0);
+        for (int s : c.side) in_side[s] = 1;
+        std::vector<int> S;
+        for (int v = 0; v < n_; ++v)
+            if (in_side[shrunk[v]]) S.push_back(v);
+        if (violated(S, p.x)) emit(S, sink);
     }
 
     /// Node sets of the distinct cuts produced so far, in order.
@@ -128,6 +144,41 @@ private:
         for (std::size_t k = 0; k < edges_.size(); ++k)
             w.push_back({edges_[k].first, edges_[k].second, std::max(0.0, x[offset_ + k])});
         return w;
+    }
+
+    /// Each node's shrunk node (0..k-1): the ends of every edge with x_e = 1 share one, when every
+    /// node has degree 2 at the point (else the identity). No violated cut is lost: if S is violated
+    /// and a 1-edge uv has u in S, v not, then x(delta(S + v)) = x(delta(S)) + 2 - 2 x(v, S)
+    /// <= x(delta(S)), and S + v is not all nodes (S = V - v has x(delta(S)) = 2, not violated);
+    /// repeating ends at a violated cut that is a union of shrunk nodes (so k = 1 means none is
+    /// violated). Padberg and Rinaldi's first shrinking rule; deep in a search it leaves a fraction
+    /// of the graph for the minimum cut.
+    std::vector<int> shrink_one_edges(std::span<const weighted_edge> w) const {
+        constexpr double one = 1.0 - 1e-9, degree_tol = 1e-6;
+        std::vector<double> degree(static_cast<std::size_t>(n_), 0.0);
+        for (const weighted_edge& e : w) {
+            degree[e.u] += e.w;
+            degree[e.v] += e.w;
+        }
+        std::vector<int> parent(static_cast<std::size_t>(n_));
+        std::iota(parent.begin(), parent.end(), 0);
+        const bool degrees_two =
+            std::all_of(degree.begin(), degree.end(), [](double g) { return std::abs(g - 2.0) <= degree_tol; });
+        auto find = [&](int v) {
+            while (parent[v] != v) v = parent[v] = parent[parent[v]];
+            return v;
+        };
+        if (degrees_two)
+            for (const weighted_edge& e : w)
+                if (e.w >= one && e.u != e.v) parent[find(e.u)] = find(e.v);
+        std::vector<int> id(static_cast<std::size_t>(n_), -1), out(static_cast<std::size_t>(n_));
+        int k = 0;
+        for (int v = 0; v < n_; ++v) {
+            int& r = id[find(v)];
+            if (r < 0) r = k++;
+            out[v] = r;
+        }
+        return out;
     }
 
     bool violated(std::span<const int> S, std::span<const double> x) const {
