@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <filesystem>
 #include <sstream>
 #include <sys/resource.h>
@@ -190,13 +191,26 @@ void proof_table(const std::vector<std::string>& files, const std::vector<std::s
     }
 }
 
-int main(int argc, char** argv) {
+namespace {
+
+const char* usage =
+    "usage: scanplan_bench_plan [--time-limit S] [--max-candidates N] [--methods a,b] [--max-redundancy K] [SCENE.geojson ...]\n"
+    "       scanplan_bench_plan --tolerances 0,0.02,0.05 [--time-limit S] [--max-candidates N] [SCENE.geojson ...]\n"
+    "       scanplan_bench_plan --proof [--time-limit S] [--methods a,b] [--redundancy K] [SCENE.geojson ...]\n"
+    "  methods: twostep, onestep, localsearch, ls+onestep (the default four) and auto; without scenes,\n"
+    "  every scene of tests/data/scenes up to N candidates (660)\n";
+
+int run(int argc, char** argv) {
     double time_limit = 600.0;
     int max_candidates = 660, max_redundancy = 2, redundancy = 1;
     std::vector<std::string> methods = {"twostep", "onestep", "localsearch", "ls+onestep"}, files;
     std::vector<double> tolerances;
     bool proof = false;
     for (int k = 1; k < argc; ++k) {
+        if (std::strcmp(argv[k], "--help") == 0) {
+            std::fputs(usage, stdout);
+            return 0;
+        }
         if (std::strcmp(argv[k], "--proof") == 0) {
             proof = true;
             continue;
@@ -212,6 +226,9 @@ int main(int argc, char** argv) {
             methods.clear();
             std::stringstream ss(argv[++k]);
             for (std::string m; std::getline(ss, m, ',');) methods.push_back(m);
+        } else if (argv[k][0] == '-') {
+            std::fprintf(stderr, "scanplan_bench_plan: unknown option %s (or its value is missing)\n%s", argv[k], usage);
+            return 2;
         } else files.emplace_back(argv[k]);
     }
     if (files.empty()) {
@@ -308,4 +325,15 @@ int main(int argc, char** argv) {
         std::printf("\n");
     }
     return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    try {
+        return run(argc, argv);
+    } catch (const std::exception& e) { // unreadable scene, bad number, ...: say so, no abort
+        std::fprintf(stderr, "scanplan_bench_plan: %s\n", e.what());
+        return 2;
+    }
 }
