@@ -393,7 +393,7 @@ TEST_CASE("Ctrl-C while the geometry is computed: exit 5, the message, and no fi
     CHECK(files == 2);
 }
 
-TEST_CASE("scanplan plan --method localsearch plans the bundled scene; an unknown method is refused") {
+TEST_CASE("scanplan plan --method localsearch plans the bundled scene, an unknown method is refused") {
     const auto r = run_stdout("plan --method localsearch --json --quiet");
     REQUIRE(r.exit_code == 0);
     const auto summary = nlohmann::json::parse(r.out);

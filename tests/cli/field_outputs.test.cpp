@@ -66,7 +66,7 @@ TEST_CASE("plan --coverage-tolerance: in the summary's parameters, never more st
     }
 }
 
-TEST_CASE("plan --crs EPSG:N: the plan carries the URN; a geographic or unknown code is refused; a local frame says metres") {
+TEST_CASE("plan --crs EPSG:N: the plan carries the URN, a geographic or unknown code is refused, a local frame says metres") {
     const scanplan::test::temp_dir dir;
     const auto r = cli("plan " + bundled + "--crs EPSG:28992 -o " + dir.file("rd.geojson"));
     REQUIRE(r.exit_code == 0);
@@ -123,7 +123,7 @@ TEST_CASE("plan --report: one row per standpoint, legs adding up to the tour, no
     CHECK(std::stod(m[2].str()) == doctest::Approx(s["tour_length"].get<double>()).epsilon(1e-3));
 }
 
-TEST_CASE("plan --gpx: refused without a CRS; with one, a waypoint per standpoint and one track") {
+TEST_CASE("plan --gpx: refused without a CRS, with one, a waypoint per standpoint and one track") {
     const scanplan::test::temp_dir dir;
     const auto refused = cli("plan " + bundled + "--gpx " + dir.file("x.gpx"));
     CHECK(refused.exit_code == 2);

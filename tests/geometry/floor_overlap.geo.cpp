@@ -255,7 +255,7 @@ TEST_CASE("floor overlap: a square room smaller than the range") {
     CHECK(g::detail::floor_overlap(wall, v.region_of({5, 5}, 0, 60), tol) == doctest::Approx(4.5 * pi).epsilon(1e-9));
 }
 
-TEST_CASE("floor overlap: p == q is area(V(p)); tangent circles and vertices on the circle") {
+TEST_CASE("floor overlap: p == q is area(V(p)), tangent circles and vertices on the circle") {
     const scene_views v(room(box(0, 0, 20, 20)));
     const g::point c{10, 10};
     const double seg12 = 144 * std::acos(10.0 / 12) - 10 * std::sqrt(144.0 - 100); // circular segment beyond a wall

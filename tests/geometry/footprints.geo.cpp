@@ -230,7 +230,7 @@ TEST_CASE("footprints: unambiguous repairs are made and counted") {
     CHECK(warned);
 }
 
-TEST_CASE("footprints: a self-crossing ring is rejected with file, id and reason; --strict makes it an error") {
+TEST_CASE("footprints: a self-crossing ring is rejected with file, id and reason, --strict makes it an error") {
     // A bow tie (edges cross at (0.5, 0.5)): no unambiguous repair.
     const double ox = 85000, oy = 447000;
     const json bowtie = json::array({json::array({ox, oy}), json::array({ox + 1, oy + 1}), json::array({ox + 1, oy}),
@@ -313,7 +313,7 @@ double local_area(const io::scene& s) {
 
 } // namespace
 
-TEST_CASE("footprints: OSM ways sharing nodes merge; open, empty and cut-off ways are rejected") {
+TEST_CASE("footprints: OSM ways sharing nodes merge, open, empty and cut-off ways are rejected") {
     const std::string text = osm(grid_nodes, way(100, {1, 2, 5, 4, 1}) + way(101, {2, 3, 6, 5, 2}) + // two cells sharing a wall
                                                  way(102, {10, 11, 12}) +                          // not closed
                                                  way(103, {10, 11, 12, 99, 10}) +                  // node 99 is missing

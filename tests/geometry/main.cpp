@@ -1,4 +1,3 @@
-// Entry point of the geometry test executable (doctest's own main).
+// Entry point of the geometry test executable (the shared doctest runner).
 // Kept free of CGAL so it compiles fast.
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
-#include <doctest/doctest.h>
+#include "../support/doctest_runner.hpp"

@@ -120,7 +120,7 @@ TEST_CASE("subtour separator on two disjoint triangles (integral) gives the two 
     }
 }
 
-TEST_CASE("subtour separator: three subtours give three cuts; a tour gives none") {
+TEST_CASE("subtour separator: three subtours give three cuts, a tour gives none") {
     const auto e = complete_graph(9);
     graph::subtour_separator sep(9, e);
     std::vector<std::pair<std::pair<int, int>, double>> v;

@@ -153,7 +153,7 @@ TEST_CASE("lp_format: long expressions wrap and no line reaches 255 characters")
     CHECK(text.find(std::string(129, 'v')) == std::string::npos);
 }
 
-TEST_CASE("lp_format: every data file writes; file overload and io_error") {
+TEST_CASE("lp_format: every data file writes, file overload and io_error") {
     for (const char* f : {"netlib/afiro.mps.gz", "netlib/adlittle.mps.gz", "miplib3/p0033.mps.gz", "miplib3/flugpl.mps.gz"}) {
         CAPTURE(f);
         const lp_problem p = scanplan::io::read_mps(std::string(SCANPLAN_TEST_DATA) + "/" + f);

@@ -292,7 +292,7 @@ TEST_CASE("mps: afiro has the known size, entries and right-hand sides") {
     }
 }
 
-TEST_CASE("mps: p0033 has 33 binary columns; flugpl has general integers") {
+TEST_CASE("mps: p0033 has 33 binary columns, flugpl has general integers") {
     const lp_problem p = read_mps(data_dir + "/miplib3/p0033.mps.gz");
     CHECK(p.num_cols() == 33);
     CHECK(p.num_rows() == 16);
@@ -350,7 +350,7 @@ TEST_CASE("mps: a hand-written problem with every feature reads exactly") {
     CHECK(difference(parse_mps(crlf), expected) == "");
 }
 
-TEST_CASE("mps: fixed format with spaces in names; detect falls back to it") {
+TEST_CASE("mps: fixed format with spaces in names, detect falls back to it") {
     const std::vector<std::string_view> lines{
         "NAME          FIXED SPACES",
         "ROWS",
@@ -428,7 +428,7 @@ TEST_CASE("mps: OBJSENSE forms, OBJNAME and extra N rows") {
     CHECK(q.num_rows() == 1);
 }
 
-TEST_CASE("mps: RHS on the objective is the negated offset; negative UP rule") {
+TEST_CASE("mps: RHS on the objective is the negated offset, negative UP rule") {
     const std::string head = "NAME\nROWS\n N obj\nCOLUMNS\n x obj 1\n y obj 1\n z obj 1\nRHS\n rhs obj 12.5\nBOUNDS\n";
     const lp_problem p = parse_mps(head + " UP bnd x -5\n LO bnd y 0\n UP bnd y -5\n UP bnd z -5\n LO bnd z -10\nENDATA\n");
     CHECK(p.objective_offset == -12.5);

@@ -170,7 +170,7 @@ struct tally {
 
 TEST_SUITE("mip.knapsack_cover") {
 
-TEST_CASE("every lifted cover cut holds at every 0/1 point of its row; each coefficient is maximal") {
+TEST_CASE("every lifted cover cut holds at every 0/1 point of its row, each coefficient is maximal") {
     std::mt19937 rng(19);
     tally tl;
     for (int trial = 0; trial < 1500; ++trial) {

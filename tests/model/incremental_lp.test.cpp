@@ -145,7 +145,7 @@ TEST_CASE("incremental_lp: constants in constraints, a column into an equality r
     check_same_as_cold(lp, m);
 }
 
-TEST_CASE("incremental_lp: a model without objective gets one with the first cost; binaries are [0, 1] in the LP") {
+TEST_CASE("incremental_lp: a model without objective gets one with the first cost, binaries are [0, 1] in the LP") {
     model m;
     const var x = m.add_continuous(0, 1, "x");
     const constraint c = m.add_constraint(x <= 1);

@@ -84,7 +84,7 @@ TEST_CASE("solve: the bound and nodes of a MIP, the bound of an LP") {
     CHECK(t.nodes() == 0);
 }
 
-TEST_CASE("solve: the model's MIP start is the first incumbent; an infeasible one is refused") {
+TEST_CASE("solve: the model's MIP start is the first incumbent, an infeasible one is refused") {
     knapsack k;
     mip::mip_options opt;
     opt.lim.node_limit = 0; // no node processed: whatever incumbent there is comes from the start
@@ -112,7 +112,7 @@ TEST_CASE("solve: the model's MIP start is the first incumbent; an infeasible on
     CHECK_THROWS_AS(k.m.set_start(k.x[1], std::nan("")), invalid_argument);
 }
 
-TEST_CASE("solve: a lazy family written against handles is enforced; the optimum matches brute force") {
+TEST_CASE("solve: a lazy family written against handles is enforced, the optimum matches brute force") {
     knapsack k;
     at_most_one pick{k.x};
     const solution s = solve(k.m, mip::mip_options{}, pick);
@@ -123,7 +123,7 @@ TEST_CASE("solve: a lazy family written against handles is enforced; the optimum
     CHECK(s.objective_value() == doctest::Approx(5.0)); // the best single item of weight <= 5: a (5)
 }
 
-TEST_CASE("solve_options: separators added at run time and heuristics; the same optimum as the variadic call") {
+TEST_CASE("solve_options: separators added at run time and heuristics, the same optimum as the variadic call") {
     knapsack k;
     at_most_one pick{k.x};
     solve_options so;
@@ -139,6 +139,7 @@ TEST_CASE("solve_options: separators added at run time and heuristics; the same 
     solve_options plain;
     plain.mip.gomory_cuts = false;
     plain.mip.knapsack_cuts = false;
+    plain.mip.cmir_cuts = false; // c-MIR cuts make this root integral as well
     int calls = 0;
     plain.add_heuristic([&](const mip::heuristic_context&, std::vector<std::vector<double>>& out) {
         ++calls;

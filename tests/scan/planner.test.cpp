@@ -436,7 +436,7 @@ TEST_CASE("the paper formulation (flow connectivity, lazy subtours) gives the sa
     }
 }
 
-TEST_CASE("LocalSearch: a valid plan, never longer than TwoStep's; LS+OneStep reaches OneStep's optimum") {
+TEST_CASE("LocalSearch: a valid plan, never longer than TwoStep's, LS+OneStep reaches OneStep's optimum") {
     for (bool closed : {true, false}) {
         const auto g = grid_scene({{0}, {3}, {8}, {11}, {5, 6}}, true);
         scan::plan_options two;
