@@ -2,6 +2,8 @@
 // partial pivoting, and triangular solves that skip zeros, so sparse right-hand sides stay cheap.
 #pragma once
 
+#include "../../core/budget.hpp"
+
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
@@ -22,27 +24,50 @@ namespace scanplan::lp::detail {
 /// rows, so that every triangular solve runs by the columns of the factor it applies (the
 /// rows of U and L are the columns of U^T and L^T) and skips each column whose multiplier
 /// is exactly zero: its cost follows the nonzeros it touches, plus one pass over the pivots.
+/// factorize_rank_revealing carries on past a singular step instead (empty lines are never
+/// candidates) and stops only when no active entry is eligible: its pivots are a maximal
+/// nonsingular part, for the basis repair. Both poll an optional budget every few steps.
 class sparse_lu {
 public:
     /// Factorizes the square matrix a. Returns false when some step finds no eligible pivot
-    /// (a structurally or numerically singular a); the factors are then unusable.
+    /// (a structurally or numerically singular a) or `time` runs out (interrupted() then
+    /// says so); the factors are then unusable.
     bool factorize(const Eigen::SparseMatrix<double>& a, double pivot_threshold = 0.1,
-                   double absolute_pivot_tolerance = 1e-11) {
-        clear_factors();
-        ok_ = false;
-        if (a.rows() != a.cols()) return false;
-        n_ = static_cast<int>(a.rows());
-        load_active(a);
-        for (int step = 0; step < n_; ++step) {
-            if (columns_.head[0] >= 0 || rows_.head[0] >= 0) return false; // an empty row or column
-            const pivot_choice pivot = find_pivot(pivot_threshold, absolute_pivot_tolerance);
-            if (pivot.row < 0) return false;
-            eliminate(pivot.row, pivot.col);
+                   double absolute_pivot_tolerance = 1e-11, const budget* time = nullptr) {
+        if (a.rows() != a.cols()) {
+            clear_factors();
+            ok_ = interrupted_ = false;
+            return false;
         }
-        build_solve_copies();
-        ok_ = true;
-        return true;
+        return eliminate_all(a, pivot_threshold, absolute_pivot_tolerance, false, time) == n_;
     }
+
+    /// Rank-revealing factorization: like factorize, but a step with no eligible pivot left
+    /// (every active entry below absolute_pivot_tolerance, empty lines included) ends the
+    /// elimination instead of failing it, and the lines pivoted so far are kept. Returns the
+    /// number of pivots r, the numerical rank: the r pivot rows and columns (pivot_rows(),
+    /// pivot_columns()) give a nonsingular submatrix, and the n - r others (unpivoted_rows(),
+    /// unpivoted_columns()) are what a basis repair swaps for logicals. Factors usable for
+    /// solves only when r = n. -1 when a is not square or `time` ran out.
+    int factorize_rank_revealing(const Eigen::SparseMatrix<double>& a, double pivot_threshold = 0.1,
+                                 double absolute_pivot_tolerance = 1e-11, const budget* time = nullptr) {
+        if (a.rows() != a.cols()) {
+            clear_factors();
+            ok_ = interrupted_ = false;
+            return -1;
+        }
+        const int rank = eliminate_all(a, pivot_threshold, absolute_pivot_tolerance, true, time);
+        return interrupted_ ? -1 : rank;
+    }
+
+    /// The pivots of the last factorization in order: a(pivot_rows()[k], pivot_columns()[k]).
+    const std::vector<int>& pivot_rows() const { return pivot_row_; }
+    const std::vector<int>& pivot_columns() const { return pivot_col_; }
+    /// The rows and columns without a pivot after a rank-revealing factorization, ascending.
+    std::vector<int> unpivoted_rows() const { return unpivoted(pivot_row_); }
+    std::vector<int> unpivoted_columns() const { return unpivoted(pivot_col_); }
+    /// Whether the last factorization stopped because its budget ran out.
+    bool interrupted() const { return interrupted_; }
 
     /// Solves A x = b in place (b given in x); needs a successful factorize.
     void solve(Eigen::VectorXd& x) const {
@@ -98,6 +123,45 @@ private:
     static constexpr double drop_tolerance = 1e-14;
     /// The pivot search stops after this many rows or columns with an eligible pivot.
     static constexpr int search_limit = 4;
+
+    /// The budget is polled every this many elimination steps (one clock read each).
+    static constexpr int time_check_interval = 16;
+
+    /// Loads a (square) and eliminates until n pivots, no eligible pivot (or, unless
+    /// carry_on, an empty line) or the end of `time`; returns the number of pivots. A full
+    /// set of pivots also builds the solve copies and makes the factors valid.
+    int eliminate_all(const Eigen::SparseMatrix<double>& a, double threshold, double absolute_tolerance,
+                      bool carry_on, const budget* time) {
+        clear_factors();
+        ok_ = interrupted_ = false;
+        n_ = static_cast<int>(a.rows());
+        load_active(a);
+        for (int step = 0; step < n_; ++step) {
+            if (time && step % time_check_interval == time_check_interval - 1 && time->exhausted()) {
+                interrupted_ = true;
+                return step;
+            }
+            // An empty row or column: singular. The rank-revealing mode leaves it unpivoted
+            // (count-0 lines are never pivot candidates) and goes on with the rest.
+            if (!carry_on && (columns_.head[0] >= 0 || rows_.head[0] >= 0)) return step;
+            const pivot_choice pivot = find_pivot(threshold, absolute_tolerance);
+            if (pivot.row < 0) return step;
+            eliminate(pivot.row, pivot.col);
+        }
+        build_solve_copies();
+        ok_ = true;
+        return n_;
+    }
+
+    /// 0..n-1 without the given (distinct) indices, ascending.
+    std::vector<int> unpivoted(const std::vector<int>& pivoted) const {
+        std::vector<char> has(n_, 0);
+        for (int k : pivoted) has[k] = 1;
+        std::vector<int> out;
+        for (int k = 0; k < n_; ++k)
+            if (!has[k]) out.push_back(k);
+        return out;
+    }
 
     /// Rows or columns of the active submatrix in doubly linked lists by their count.
     struct count_lists {
@@ -386,6 +450,7 @@ private:
     mutable Eigen::VectorXd scratch_;            ///< the permuted result (a solve is not reentrant)
     int n_ = 0;
     bool ok_ = false;
+    bool interrupted_ = false;
 
     // Factorization work space, kept between calls for its memory.
     std::vector<std::vector<int>> col_row_;      ///< active submatrix by columns: rows ...
