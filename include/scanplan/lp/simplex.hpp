@@ -340,6 +340,9 @@ public:
         } catch (const detail::singular_basis&) {
             st_.status = termination::numerical_error;
             st_.need_refactor = true;
+        } catch (const detail::factor_interrupted&) {
+            st_.status = time.stop_requested() ? termination::interrupted : termination::time_limit;
+            st_.need_refactor = true;
         }
         st_.opt.tol = tol;
         if (st_.perturbed) st_.work_cost = st_.cost;

@@ -4,7 +4,6 @@
 
 #include "sparse_lu.hpp"
 
-#include <Eigen/Dense>
 #include <Eigen/SparseCore>
 
 #include <cmath>
@@ -25,7 +24,9 @@ public:
 
     /// Factorizes B. Returns false when B is singular or so ill-conditioned
     /// that a solve fails a residual check (the caller then repairs the basis).
-    bool factorize(const sparse& b, double accuracy) {
+    /// A `time` that runs out stops it too (false, interrupted() true).
+    bool factorize(const sparse& b, double accuracy, const budget* time = nullptr) {
+        interrupted_ = false;
         etas_.clear();
         eta_nonzeros_ = 0;
         m_ = static_cast<int>(b.rows());
@@ -77,7 +78,11 @@ public:
         // the LU refuses or whose solve fails the residual check is factorized again with
         // the next, stabler threshold before B counts as singular.
         for (double threshold : pivot_thresholds) {
-            if (nb > 0 && !lu_.factorize(b11, threshold)) continue; // no eligible pivot left
+            if (nb > 0 && !lu_.factorize(b11, threshold, 1e-11, time)) {
+                if (!lu_.interrupted()) continue; // no eligible pivot left
+                interrupted_ = true;
+                return false;
+            }
             if (residual_ok(b, accuracy)) {
                 pivot_threshold_ = threshold;
                 ok_ = true;
@@ -137,23 +142,36 @@ public:
         etas_.push_back(std::move(e));
     }
 
-    /// For a singular B: the columns that span a maximal nonsingular part and
-    /// the rows they leave uncovered (for logicals to fill). Dense, rare.
-    static std::pair<std::vector<int>, std::vector<int>> independent_columns(const sparse& b, double threshold) {
-        const int m = static_cast<int>(b.rows());
-        Eigen::MatrixXd dense = Eigen::MatrixXd(b);
-        Eigen::FullPivLU<Eigen::MatrixXd> lu(dense);
-        lu.setThreshold(threshold);
-        const int rank = static_cast<int>(lu.rank());
-        std::vector<int> cols, rows;
-        const auto& q = lu.permutationQ().indices();
-        for (int k = 0; k < rank; ++k) cols.push_back(q[k]);
-        // P A Q = L U: row k of P A is row p^{-1}... the pivot rows are P^{-1}'s first `rank` entries.
-        Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic> pinv = lu.permutationP().inverse();
-        const auto& pi = pinv.indices();
-        for (int k = rank; k < m; ++k) rows.push_back(pi[k]);
-        return {cols, rows};
+    /// A singular basis's repair: positions `drop[k]` of B leave, the logicals of rows
+    /// `rows[k]` enter there (the pairing is arbitrary); empty when B has full rank at
+    /// `tolerance`. `interrupted` when `time` ran out first.
+    struct repair {
+        std::vector<int> drop, rows;
+        bool interrupted = false;
+    };
+
+    /// The repair of a singular B by a rank-revealing sparse LU (sparse_lu::
+    /// factorize_rank_revealing: pivots while any active entry reaches `tolerance`, with
+    /// threshold partial pivoting at `threshold`). Its r pivots give a nonsingular r x r
+    /// submatrix B_PQ, so replacing the unpivoted columns by the unit columns of the
+    /// unpivoted rows gives, rows and columns permuted, [B_PQ 0; B_RQ I] (the logicals' -1
+    /// aside), nonsingular. All of B goes to the LU: its column singletons cost no fill and
+    /// a tiny one counts as singular. No dense work, so it costs about one factorization.
+    static repair singular_repair(const sparse& b, double tolerance, double threshold = 0.5,
+                                  const budget* time = nullptr) {
+        repair out;
+        sparse_lu lu;
+        if (lu.factorize_rank_revealing(b, threshold, tolerance, time) < 0) {
+            out.interrupted = lu.interrupted();
+            return out;
+        }
+        out.drop = lu.unpivoted_columns();
+        out.rows = lu.unpivoted_rows();
+        return out;
     }
+
+    /// Whether the last factorize stopped because its budget ran out.
+    bool interrupted() const { return interrupted_; }
 
 private:
     /// Residual check: B_0 v = B v must give back v (to `accuracy`) for a fixed pseudo-random v.
@@ -227,6 +245,7 @@ private:
     double pivot_threshold_ = 0.0;
     int m_ = 0;
     bool ok_ = false;
+    bool interrupted_ = false;
 };
 
 } // namespace scanplan::lp::detail

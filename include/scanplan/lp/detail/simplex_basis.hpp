@@ -14,9 +14,15 @@ namespace scanplan::lp::detail {
 
 /// Thrown inside simplex_solver::solve() when a basis cannot be repaired.
 struct singular_basis {};
+/// Thrown inside simplex_solver::solve() when the time budget runs out in a factorization.
+struct factor_interrupted {};
 
-inline constexpr double factor_accuracy = 1e-6;    ///< residual a fresh factorization must meet
-inline constexpr double singular_threshold = 1e-9; ///< rank threshold of the basis repair
+inline constexpr double factor_accuracy = 1e-6; ///< residual a fresh factorization must meet
+/// Pivot tolerances of the basis repair, tried in turn: the LU's own first (a bump it
+/// refused has an unpivoted part there), then larger ones for a basis that factorizes
+/// but fails the residual check (full rank at the LU's tolerance, badly conditioned).
+inline constexpr double repair_tolerances[] = {1e-11, 1e-9, 1e-7, 1e-5};
+inline constexpr double repair_threshold = 0.5; ///< the repair LU's pivot threshold
 
 /// The basis matrix B: column k is the column of head[k].
 inline basis_factor::sparse basis_matrix(const simplex_state& st) {
@@ -34,35 +40,46 @@ inline basis_factor::sparse basis_matrix(const simplex_state& st) {
     return b;
 }
 
-/// A fresh factorization of B; a singular B keeps a maximal independent set
-/// of its columns and gets logicals for the rest. Throws singular_basis when
-/// even that fails.
+/// A fresh factorization of B. A singular B is repaired (basis_factor::singular_repair):
+/// the columns a rank-revealing sparse LU leaves unpivoted go nonbasic (to their nearer
+/// bound), the logicals of its unpivoted rows take their positions. Throws singular_basis
+/// when no repair tolerance gives a factorizable basis, factor_interrupted when the time
+/// budget (st.opt.lim.time) runs out in a factorization.
 inline void refactor(simplex_state& st) {
     ++st.stats.factorizations;
+    const budget* time = &st.opt.lim.time;
     auto b = basis_matrix(st);
-    if (!st.factor.factorize(b, factor_accuracy)) {
-        // Singular basis: keep a maximal independent set, fill with logicals.
-        ++st.stats.basis_repairs;
-        auto [keep, rows] = basis_factor::independent_columns(b, singular_threshold);
-        std::vector<char> kept(st.m, 0);
-        for (int k : keep) kept[k] = 1;
-        std::size_t next = 0;
-        for (int k = 0; k < st.m; ++k) {
-            if (kept[k]) continue;
-            const int out = st.head[k];
+    if (st.factor.factorize(b, factor_accuracy, time)) {
+        st.need_refactor = false;
+        return;
+    }
+    if (st.factor.interrupted()) throw factor_interrupted{};
+    ++st.stats.basis_repairs;
+    for (double tolerance : repair_tolerances) {
+        const basis_factor::repair r = basis_factor::singular_repair(b, tolerance, repair_threshold, time);
+        if (r.interrupted) throw factor_interrupted{};
+        if (r.drop.empty()) continue; // full rank at this tolerance: try a larger one
+        for (std::size_t k = 0; k < r.drop.size(); ++k) {
+            const int pos = r.drop[k];
+            const int out = st.head[pos];
+            const int in = st.n + r.rows[k];
+            if (st.stat[in] == basis_status::basic) throw singular_basis{}; // cannot happen: its row has a pivot
             st.stat[out] = basis_status::at_lower;
             st.place_nonbasic(out, std::abs(st.x[out] - st.lo[out]) <= std::abs(st.x[out] - st.up[out])
                                        ? basis_status::at_lower
                                        : basis_status::at_upper);
-            const int in = st.n + rows[next++];
-            st.head[k] = in;
+            st.head[pos] = in;
             st.stat[in] = basis_status::basic;
         }
         std::fill(st.dse.begin(), st.dse.end(), 1.0);
         b = basis_matrix(st);
-        if (!st.factor.factorize(b, factor_accuracy)) throw singular_basis{};
+        if (st.factor.factorize(b, factor_accuracy, time)) {
+            st.need_refactor = false;
+            return;
+        }
+        if (st.factor.interrupted()) throw factor_interrupted{};
     }
-    st.need_refactor = false;
+    throw singular_basis{};
 }
 
 /// Refactorizes unless the factor is valid for the current basis size and no change asked for one.
