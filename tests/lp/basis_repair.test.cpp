@@ -18,6 +18,7 @@
 #include <numeric>
 #include <random>
 #include <set>
+#include <utility>
 #include <vector>
 
 using scanplan::budget;
@@ -80,7 +81,7 @@ Eigen::MatrixXd product_of_rank(int n, int r, std::mt19937& rng) {
 
 /// The checks of one repair of a (true rank `rank`): sizes and distinct indices; the kept
 /// columns independent; kept columns plus unit columns of the chosen rows nonsingular.
-void check_repair(const Eigen::MatrixXd& a, int rank, const basis_factor::repair& r) {
+void check_repair(const Eigen::MatrixXd& a, int rank, const basis_factor::repair_result& r) {
     const int n = static_cast<int>(a.rows());
     CHECK_FALSE(r.interrupted);
     REQUIRE(r.drop.size() == r.rows.size());
@@ -121,6 +122,27 @@ void check_rank_revealing(const Eigen::MatrixXd& a, int rank) {
         for (int j = 0; j < r; ++j) sub(i, j) = a(lu.pivot_rows()[i], lu.pivot_columns()[j]);
     CHECK(dense_rank(sub) == r);
     CHECK(lu.valid() == (r == n));
+}
+
+/// The whole repair (basis_factor::repair after a failed factorize): b ends nonsingular and
+/// factorized, equal to a with the swapped positions replaced by logicals; returns the swaps.
+std::vector<std::pair<int, int>> check_full_repair(const Eigen::MatrixXd& a) {
+    const int n = static_cast<int>(a.rows());
+    basis_factor f;
+    sparse b = a.sparseView();
+    REQUIRE_FALSE(f.factorize(b, 1e-6));
+    std::vector<std::pair<int, int>> swaps;
+    CHECK(f.repair(b, 1e-6, swaps));
+    CHECK(f.valid());
+    Eigen::MatrixXd expect = a;
+    for (auto [k, i] : swaps) {
+        REQUIRE((k >= 0 && k < n && i >= 0 && i < n));
+        expect.col(k).setZero();
+        expect(i, k) = -1.0;
+    }
+    CHECK((Eigen::MatrixXd(b) - expect).cwiseAbs().maxCoeff() == 0.0);
+    CHECK(dense_rank(expect) == n);
+    return swaps;
 }
 
 /// [L1 0 0; X S 0; Y Z L2] with rows and columns permuted: L1, L2 lower triangular and
@@ -172,8 +194,7 @@ TEST_CASE("rank-revealing LU and repair: dependent, duplicated and zero columns 
                 REQUIRE(dense_rank(a) == n - d); // the construction's rank
                 check_rank_revealing(a, n - d);
                 check_repair(a, n - d, basis_factor::singular_repair(a.sparseView(), 1e-11));
-                basis_factor f;
-                CHECK_FALSE(f.factorize(a.sparseView(), 1e-6));
+                CHECK(check_full_repair(a).size() == static_cast<std::size_t>(d)); // no extra swaps
             }
         }
     }
@@ -190,6 +211,7 @@ TEST_CASE("rank-revealing LU and repair: products U V of known rank") {
             REQUIRE(dense_rank(a) == r);
             check_rank_revealing(a, r);
             check_repair(a, r, basis_factor::singular_repair(a.sparseView(), 1e-11));
+            CHECK(check_full_repair(a).size() == static_cast<std::size_t>(n - r));
         }
     }
 }
@@ -210,6 +232,7 @@ TEST_CASE("repair: a rank-deficient bump inside a triangular part with logicals"
             CHECK_FALSE(f.factorize(a.sparseView(), 1e-6));
             check_rank_revealing(a, rank);
             check_repair(a, rank, basis_factor::singular_repair(a.sparseView(), 1e-11));
+            CHECK(check_full_repair(a).size() == static_cast<std::size_t>(n1 + s + n2 - rank));
         }
     }
 }
@@ -239,10 +262,27 @@ TEST_CASE("repair tolerance: a near-dependent column is kept at 1e-11, dropped a
     a.col(1) << 0.0, 2.0, 1.0, 0.0, 0.5, 0.0;
     a.col(2) << 0.0, 2.0, 1.0 + 1e-8, 0.0, 0.5, 0.0;
     CHECK(basis_factor::singular_repair(a.sparseView(), 1e-11).drop.empty());
-    const basis_factor::repair r = basis_factor::singular_repair(a.sparseView(), 1e-5);
+    const basis_factor::repair_result r = basis_factor::singular_repair(a.sparseView(), 1e-5);
     REQUIRE(r.drop.size() == 1);
     CHECK((r.drop[0] == 1 || r.drop[0] == 2));
     check_repair(a, 5, r);
+}
+
+TEST_CASE("repair: a full-rank but ill-conditioned basis gets one inverse-iteration swap") {
+    // Upper bidiagonal, about 1 on the diagonal and -2.5 above it (not exact binary values,
+    // so that the solves round): every LU pivot is about 1 (nothing for a rank-revealing LU
+    // to find) but |B^-1|_0j grows like 2.5^j, cond about 2.5^n, so the residual check fails.
+    // Its one tiny singular value goes with the first position and the last row.
+    for (int n : {40, 60, 80}) {
+        CAPTURE(n);
+        Eigen::MatrixXd a = Eigen::MatrixXd::Zero(n, n);
+        for (int j = 0; j < n; ++j) a(j, j) = 1.0 + 0.01 * std::cos(j);
+        for (int j = 1; j < n; ++j) a(j - 1, j) = -2.5 + 0.1 * std::sin(j);
+        CHECK(basis_factor::singular_repair(a.sparseView(), 1e-11).drop.empty());
+        const std::vector<std::pair<int, int>> swaps = check_full_repair(a);
+        REQUIRE(swaps.size() == 1);
+        CHECK(swaps[0] == std::pair<int, int>{0, n - 1});
+    }
 }
 
 TEST_CASE("an expired budget interrupts a factorization, none lets it finish") {

@@ -145,7 +145,7 @@ public:
     /// A singular basis's repair: positions `drop[k]` of B leave, the logicals of rows
     /// `rows[k]` enter there (the pairing is arbitrary); empty when B has full rank at
     /// `tolerance`. `interrupted` when `time` ran out first.
-    struct repair {
+    struct repair_result {
         std::vector<int> drop, rows;
         bool interrupted = false;
     };
@@ -153,21 +153,147 @@ public:
     /// The repair of a singular B by a rank-revealing sparse LU (sparse_lu::
     /// factorize_rank_revealing: pivots while any active entry reaches `tolerance`, with
     /// threshold partial pivoting at `threshold`). Its r pivots give a nonsingular r x r
-    /// submatrix B_PQ, so replacing the unpivoted columns by the unit columns of the
-    /// unpivoted rows gives, rows and columns permuted, [B_PQ 0; B_RQ I] (the logicals' -1
-    /// aside), nonsingular. All of B goes to the LU: its column singletons cost no fill and
-    /// a tiny one counts as singular. No dense work, so it costs about one factorization.
-    static repair singular_repair(const sparse& b, double tolerance, double threshold = 0.5,
-                                  const budget* time = nullptr) {
-        repair out;
+    /// submatrix B_PQ; the m - r unpivoted columns leave, and logicals of m - r rows S enter
+    /// such that [B_Q E_S] is nonsingular (see deficiency_pairs). All of B goes to the LU:
+    /// its column singletons cost no fill and a tiny one counts as singular. No dense
+    /// factorization: about one sparse LU plus O(m d^2) for d = m - r <= max_null_vectors.
+    static repair_result singular_repair(const sparse& b, double tolerance, double threshold = 0.5,
+                                         const budget* time = nullptr) {
+        repair_result out;
         sparse_lu lu;
-        if (lu.factorize_rank_revealing(b, threshold, tolerance, time) < 0) {
+        const int rank = lu.factorize_rank_revealing(b, threshold, tolerance, time);
+        if (rank < 0) {
             out.interrupted = lu.interrupted();
             return out;
         }
-        out.drop = lu.unpivoted_columns();
-        out.rows = lu.unpivoted_rows();
+        if (rank < b.rows())
+            for (auto [k, i] : deficiency_pairs(lu, logical_rows(b))) out.drop.push_back(k), out.rows.push_back(i);
         return out;
+    }
+
+    /// Per row: whether b has its logical -e_i as a column (then it never enters again).
+    static std::vector<char> logical_rows(const sparse& b) {
+        std::vector<char> has_logical(b.rows(), 0);
+        for (int k = 0; k < b.cols(); ++k) {
+            int count = 0, row = -1;
+            double value = 0.0;
+            for (sparse::InnerIterator it(b, k); it; ++it)
+                if (it.value() != 0.0) ++count, row = static_cast<int>(it.row()), value = it.value();
+            if (count == 1 && value == -1.0) has_logical[row] = 1;
+        }
+        return has_logical;
+    }
+
+    /// After a rank-revealing LU of rank r < m: pairs (unpivoted column, row whose logical
+    /// replaces it). Any m - r rows S with [B_Q E_S] nonsingular would do; the unpivoted rows
+    /// R would, but with threshold pivoting they can be a badly conditioned choice (B^-1 of
+    /// 1e26 on maros-r7), so S is picked from the left null vectors Y (Y^T B_Q = 0, and
+    /// [B_Q E_S] is nonsingular iff Y_S is) by Gaussian elimination with row pivoting on Y,
+    /// which makes Y_S well conditioned; past max_null_vectors, R itself. Likewise the
+    /// columns that leave: any m - r with a nonsingular block Z_C of the right null vectors
+    /// Z (B Z = 0) leave B's range to the rest, the unpivoted ones can leave the rest badly
+    /// conditioned, so C is picked from Z the same way.
+    static std::vector<std::pair<int, int>> deficiency_pairs(const sparse_lu& lu, const std::vector<char>& has_logical) {
+        const int m = lu.size();
+        std::vector<int> cols = lu.unpivoted_columns(), rows = lu.unpivoted_rows();
+        const int d = static_cast<int>(rows.size());
+        if (d <= max_null_vectors) {
+            const std::vector<char> any(m, 0);
+            pick_rows(lu.right_null_vectors(cols), any, cols);
+            pick_rows(lu.left_null_vectors(rows), has_logical, rows);
+        }
+        std::vector<std::pair<int, int>> pairs;
+        for (int c = 0; c < d; ++c) pairs.emplace_back(cols[c], rows[c]);
+        return pairs;
+    }
+
+    /// Gaussian elimination with row pivoting on the n x d matrix v (excluded rows never
+    /// pivot): its d pivot rows replace `picked` when all d are found.
+    static void pick_rows(Eigen::MatrixXd v, const std::vector<char>& excluded, std::vector<int>& picked) {
+        const int n = static_cast<int>(v.rows()), d = static_cast<int>(v.cols());
+        std::vector<char> taken(n, 0);
+        std::vector<int> chosen;
+        for (int c = 0; c < d; ++c) {
+            int best = -1;
+            for (int i = 0; i < n; ++i)
+                if (!taken[i] && !excluded[i] && (best < 0 || std::abs(v(i, c)) > std::abs(v(best, c)))) best = i;
+            if (best < 0 || !(std::abs(v(best, c)) > 0.0)) return; // keep the LU's
+            taken[best] = 1;
+            chosen.push_back(best);
+            for (int c2 = c + 1; c2 < d; ++c2) {
+                const double f = v(best, c2) / v(best, c);
+                if (f != 0.0) v.col(c2) -= f * v.col(c);
+            }
+        }
+        picked = chosen;
+    }
+
+    /// The pivot tolerance and threshold of repair's rank-revealing LU.
+    static constexpr double repair_tolerance = 1e-11;
+    static constexpr double repair_threshold = 0.5;
+    /// Deficiencies up to this many get their logicals' rows chosen from the left null
+    /// vectors (a dense n x d matrix, O(n d^2) to pick from); more keep the LU's rows.
+    static constexpr int max_null_vectors = 200;
+
+    /// Repairs a B whose factorize (the last call on this object) failed, until B factorizes
+    /// (true; valid() then) or `max_rounds` rounds or the budget run out (false). Each round
+    /// takes a rank-revealing LU of all of b (column singletons cost no fill) and replaces
+    /// columns of b by logicals -e_i, appending (position, row i) to `swaps`:
+    /// - rank r < m: the m - r unpivoted columns leave, the logicals of deficiency_pairs'
+    ///   rows enter;
+    /// - full rank, yet factorize failed the residual check: B is ill-conditioned, which
+    ///   threshold pivoting does not reveal. One step of inverse iteration on the LU, z = B^-1 u
+    ///   and w = B^-T v for fixed pseudo-random u, v, gives B^-1 ~ z w^T / sigma_min, so the
+    ///   column k of largest |z_k| leaves and the logical of the row i of largest |w_i| enters
+    ///   (Sherman-Morrison: the new B is singular iff (B^-1)_ki = 0; this pair maximizes it).
+    /// Rows whose logical is already a column of b are never chosen.
+    bool repair(sparse& b, double accuracy, std::vector<std::pair<int, int>>& swaps, const budget* time = nullptr,
+                int max_rounds = 100) {
+        const int m = static_cast<int>(b.rows());
+        sparse_lu lu;
+        for (int round = 0; round < max_rounds; ++round) {
+            const int rank = lu.factorize_rank_revealing(b, repair_threshold, repair_tolerance, time);
+            if (rank < 0) {
+                interrupted_ = lu.interrupted();
+                return false;
+            }
+            const std::vector<char> has_logical = logical_rows(b);
+            std::vector<std::pair<int, int>> pairs;
+            if (rank < m) {
+                pairs = deficiency_pairs(lu, has_logical);
+            } else {
+                std::mt19937 rng(2024u);
+                std::uniform_real_distribution<double> u(0.5, 1.5);
+                Eigen::VectorXd z(m), w(m);
+                for (int i = 0; i < m; ++i) z[i] = (rng() % 2 ? 1.0 : -1.0) * u(rng);
+                for (int i = 0; i < m; ++i) w[i] = (rng() % 2 ? 1.0 : -1.0) * u(rng);
+                lu.solve(z);            // by columns (positions)
+                lu.solve_transposed(w); // by rows
+                int k_best = -1, i_best = -1;
+                for (int k = 0; k < m; ++k)
+                    if (k_best < 0 || std::abs(z[k]) > std::abs(z[k_best])) k_best = k;
+                for (int i = 0; i < m; ++i)
+                    if (!has_logical[i] && (i_best < 0 || std::abs(w[i]) > std::abs(w[i_best]))) i_best = i;
+                if (k_best < 0 || i_best < 0) return false;
+                pairs.emplace_back(k_best, i_best);
+            }
+            // b with the chosen columns replaced by logicals.
+            std::vector<char> replaced(m, 0);
+            std::vector<Eigen::Triplet<double>> t;
+            for (auto [k, i] : pairs) {
+                replaced[k] = 1;
+                t.emplace_back(i, k, -1.0);
+                swaps.emplace_back(k, i);
+            }
+            for (int k = 0; k < m; ++k)
+                if (!replaced[k])
+                    for (sparse::InnerIterator it(b, k); it; ++it) t.emplace_back(static_cast<int>(it.row()), k, it.value());
+            b.setFromTriplets(t.begin(), t.end());
+            b.makeCompressed();
+            if (factorize(b, accuracy, time)) return true;
+            if (interrupted_) return false;
+        }
+        return false;
     }
 
     /// Whether the last factorize stopped because its budget ran out.

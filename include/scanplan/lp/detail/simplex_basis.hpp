@@ -18,11 +18,6 @@ struct singular_basis {};
 struct factor_interrupted {};
 
 inline constexpr double factor_accuracy = 1e-6; ///< residual a fresh factorization must meet
-/// Pivot tolerances of the basis repair, tried in turn: the LU's own first (a bump it
-/// refused has an unpivoted part there), then larger ones for a basis that factorizes
-/// but fails the residual check (full rank at the LU's tolerance, badly conditioned).
-inline constexpr double repair_tolerances[] = {1e-11, 1e-9, 1e-7, 1e-5};
-inline constexpr double repair_threshold = 0.5; ///< the repair LU's pivot threshold
 
 /// The basis matrix B: column k is the column of head[k].
 inline basis_factor::sparse basis_matrix(const simplex_state& st) {
@@ -40,11 +35,10 @@ inline basis_factor::sparse basis_matrix(const simplex_state& st) {
     return b;
 }
 
-/// A fresh factorization of B. A singular B is repaired (basis_factor::singular_repair):
-/// the columns a rank-revealing sparse LU leaves unpivoted go nonbasic (to their nearer
-/// bound), the logicals of its unpivoted rows take their positions. Throws singular_basis
-/// when no repair tolerance gives a factorizable basis, factor_interrupted when the time
-/// budget (st.opt.lim.time) runs out in a factorization.
+/// A fresh factorization of B. A singular or ill-conditioned B is repaired
+/// (basis_factor::repair): the columns it picks go nonbasic (to their nearer bound), the
+/// logicals of its rows take their positions. Throws singular_basis when the repair fails,
+/// factor_interrupted when the time budget (st.opt.lim.time) runs out in a factorization.
 inline void refactor(simplex_state& st) {
     ++st.stats.factorizations;
     const budget* time = &st.opt.lim.time;
@@ -55,31 +49,23 @@ inline void refactor(simplex_state& st) {
     }
     if (st.factor.interrupted()) throw factor_interrupted{};
     ++st.stats.basis_repairs;
-    for (double tolerance : repair_tolerances) {
-        const basis_factor::repair r = basis_factor::singular_repair(b, tolerance, repair_threshold, time);
-        if (r.interrupted) throw factor_interrupted{};
-        if (r.drop.empty()) continue; // full rank at this tolerance: try a larger one
-        for (std::size_t k = 0; k < r.drop.size(); ++k) {
-            const int pos = r.drop[k];
-            const int out = st.head[pos];
-            const int in = st.n + r.rows[k];
-            if (st.stat[in] == basis_status::basic) throw singular_basis{}; // cannot happen: its row has a pivot
-            st.stat[out] = basis_status::at_lower;
-            st.place_nonbasic(out, std::abs(st.x[out] - st.lo[out]) <= std::abs(st.x[out] - st.up[out])
-                                       ? basis_status::at_lower
-                                       : basis_status::at_upper);
-            st.head[pos] = in;
-            st.stat[in] = basis_status::basic;
-        }
-        std::fill(st.dse.begin(), st.dse.end(), 1.0);
-        b = basis_matrix(st);
-        if (st.factor.factorize(b, factor_accuracy, time)) {
-            st.need_refactor = false;
-            return;
-        }
-        if (st.factor.interrupted()) throw factor_interrupted{};
+    std::vector<std::pair<int, int>> swaps;
+    const bool repaired = st.factor.repair(b, factor_accuracy, swaps, time);
+    for (auto [pos, row] : swaps) { // in order: a position may be swapped twice
+        const int out = st.head[pos];
+        const int in = st.n + row;
+        if (st.stat[in] == basis_status::basic) throw singular_basis{}; // repair never picks these
+        st.stat[out] = basis_status::at_lower;
+        st.place_nonbasic(out, std::abs(st.x[out] - st.lo[out]) <= std::abs(st.x[out] - st.up[out])
+                                   ? basis_status::at_lower
+                                   : basis_status::at_upper);
+        st.head[pos] = in;
+        st.stat[in] = basis_status::basic;
     }
-    throw singular_basis{};
+    std::fill(st.dse.begin(), st.dse.end(), 1.0);
+    if (st.factor.interrupted()) throw factor_interrupted{};
+    if (!repaired) throw singular_basis{};
+    st.need_refactor = false;
 }
 
 /// Refactorizes unless the factor is valid for the current basis size and no change asked for one.

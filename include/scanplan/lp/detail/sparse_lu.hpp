@@ -66,6 +66,43 @@ public:
     /// The rows and columns without a pivot after a rank-revealing factorization, ascending.
     std::vector<int> unpivoted_rows() const { return unpivoted(pivot_row_); }
     std::vector<int> unpivoted_columns() const { return unpivoted(pivot_col_); }
+    /// After a rank-revealing factorization of rank r: column c of the returned n x d matrix
+    /// (d = rows.size(), each an unpivoted row) is the left null vector y of the factored
+    /// part with y_R = e_c on the unpivoted rows R: with P A Q = L [U11 U12; 0 S], y^T A =
+    /// (e_c^T S on the unpivoted columns), about 0. Solves L^T y = e_R by the columns of L in
+    /// reverse pivot order: y_{p_s} = -sum_i l_is y_i. O(d nnz(L)).
+    Eigen::MatrixXd left_null_vectors(const std::vector<int>& rows) const {
+        const int d = static_cast<int>(rows.size());
+        Eigen::MatrixXd y = Eigen::MatrixXd::Zero(n_, d);
+        for (int c = 0; c < d; ++c) {
+            y(rows[c], c) = 1.0;
+            for (int s = static_cast<int>(pivot_row_.size()) - 1; s >= 0; --s) {
+                double sum = 0.0;
+                for (int e = l_col_start_[s]; e < l_col_start_[s + 1]; ++e) sum += l_col_value_[e] * y(l_col_row_[e], c);
+                y(pivot_row_[s], c) = -sum;
+            }
+        }
+        return y;
+    }
+
+    /// The same on the right: column c of the returned n x d matrix (d = cols.size(), each
+    /// an unpivoted column) is the null vector z with z_C = e_c on the unpivoted columns C:
+    /// A z = (S e_c on the unpivoted rows), about 0. Solves U11 z_Q = -U12 e_c by the rows
+    /// of U in reverse pivot order: z_{q_s} = -(sum_j u_sj z_j) / u_ss. O(d nnz(U)).
+    Eigen::MatrixXd right_null_vectors(const std::vector<int>& cols) const {
+        const int d = static_cast<int>(cols.size());
+        Eigen::MatrixXd z = Eigen::MatrixXd::Zero(n_, d);
+        for (int c = 0; c < d; ++c) {
+            z(cols[c], c) = 1.0;
+            for (int s = static_cast<int>(pivot_col_.size()) - 1; s >= 0; --s) {
+                double sum = 0.0;
+                for (int e = u_row_start_[s]; e < u_row_start_[s + 1]; ++e) sum += u_row_value_[e] * z(u_row_col_[e], c);
+                z(pivot_col_[s], c) = -sum / pivot_value_[s];
+            }
+        }
+        return z;
+    }
+
     /// Whether the last factorization stopped because its budget ran out.
     bool interrupted() const { return interrupted_; }
 
