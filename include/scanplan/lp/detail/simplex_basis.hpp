@@ -14,9 +14,10 @@ namespace scanplan::lp::detail {
 
 /// Thrown inside simplex_solver::solve() when a basis cannot be repaired.
 struct singular_basis {};
+/// Thrown inside simplex_solver::solve() when the time budget runs out in a factorization.
+struct factor_interrupted {};
 
-inline constexpr double factor_accuracy = 1e-6;    ///< residual a fresh factorization must meet
-inline constexpr double singular_threshold = 1e-9; ///< rank threshold of the basis repair
+inline constexpr double factor_accuracy = 1e-6; ///< residual a fresh factorization must meet
 
 /// The basis matrix B: column k is the column of head[k].
 inline basis_factor::sparse basis_matrix(const simplex_state& st) {
@@ -34,34 +35,36 @@ inline basis_factor::sparse basis_matrix(const simplex_state& st) {
     return b;
 }
 
-/// A fresh factorization of B; a singular B keeps a maximal independent set
-/// of its columns and gets logicals for the rest. Throws singular_basis when
-/// even that fails.
+/// A fresh factorization of B. A singular or ill-conditioned B is repaired
+/// (basis_factor::repair): the columns it picks go nonbasic (to their nearer bound), the
+/// logicals of its rows take their positions. Throws singular_basis when the repair fails,
+/// factor_interrupted when the time budget (st.opt.lim.time) runs out in a factorization.
 inline void refactor(simplex_state& st) {
     ++st.stats.factorizations;
+    const budget* time = &st.opt.lim.time;
     auto b = basis_matrix(st);
-    if (!st.factor.factorize(b, factor_accuracy)) {
-        // Singular basis: keep a maximal independent set, fill with logicals.
-        ++st.stats.basis_repairs;
-        auto [keep, rows] = basis_factor::independent_columns(b, singular_threshold);
-        std::vector<char> kept(st.m, 0);
-        for (int k : keep) kept[k] = 1;
-        std::size_t next = 0;
-        for (int k = 0; k < st.m; ++k) {
-            if (kept[k]) continue;
-            const int out = st.head[k];
-            st.stat[out] = basis_status::at_lower;
-            st.place_nonbasic(out, std::abs(st.x[out] - st.lo[out]) <= std::abs(st.x[out] - st.up[out])
-                                       ? basis_status::at_lower
-                                       : basis_status::at_upper);
-            const int in = st.n + rows[next++];
-            st.head[k] = in;
-            st.stat[in] = basis_status::basic;
-        }
-        std::fill(st.dse.begin(), st.dse.end(), 1.0);
-        b = basis_matrix(st);
-        if (!st.factor.factorize(b, factor_accuracy)) throw singular_basis{};
+    if (st.factor.factorize(b, factor_accuracy, time)) {
+        st.need_refactor = false;
+        return;
     }
+    if (st.factor.interrupted()) throw factor_interrupted{};
+    ++st.stats.basis_repairs;
+    std::vector<std::pair<int, int>> swaps;
+    const bool repaired = st.factor.repair(b, factor_accuracy, swaps, time);
+    for (auto [pos, row] : swaps) { // in order: a position may be swapped twice
+        const int out = st.head[pos];
+        const int in = st.n + row;
+        if (st.stat[in] == basis_status::basic) throw singular_basis{}; // repair never picks these
+        st.stat[out] = basis_status::at_lower;
+        st.place_nonbasic(out, std::abs(st.x[out] - st.lo[out]) <= std::abs(st.x[out] - st.up[out])
+                                   ? basis_status::at_lower
+                                   : basis_status::at_upper);
+        st.head[pos] = in;
+        st.stat[in] = basis_status::basic;
+    }
+    std::fill(st.dse.begin(), st.dse.end(), 1.0);
+    if (st.factor.interrupted()) throw factor_interrupted{};
+    if (!repaired) throw singular_basis{};
     st.need_refactor = false;
 }
 
