@@ -6,6 +6,7 @@
 #include "exit_codes.hpp"
 
 #include <scanplan/io/mps.hpp>
+#include <scanplan/lp/presolve.hpp>
 #include <scanplan/lp/simplex.hpp>
 #include <scanplan/mip/branch_and_cut.hpp>
 
@@ -21,7 +22,7 @@ namespace scanplan::cli {
 
 inline constexpr const char* solve_usage =
     "usage: scanplan solve FILE.mps[.gz] [--time-limit S] [--json] [--relax] [--quiet] [--no-knapsack-cuts]\n"
-    "                     [--no-cmir-cuts]\n"
+    "                     [--no-cmir-cuts] [--no-presolve]\n"
     "  Solves an LP or MIP given in MPS format (fixed or free, optionally gzipped).\n"
     "  MIPs are solved by branch-and-cut, with a progress log (to stderr with --json).\n"
     "  --time-limit S  stop after S seconds (status time_limit)\n"
@@ -29,7 +30,8 @@ inline constexpr const char* solve_usage =
     "  --relax         solve the LP relaxation of a model with integer columns\n"
     "  --quiet         no progress log\n"
     "  --no-knapsack-cuts  no lifted knapsack cover cuts (mip_options::knapsack_cuts off)\n"
-    "  --no-cmir-cuts      no complemented mixed-integer rounding cuts (mip_options::cmir_cuts off)\n";
+    "  --no-cmir-cuts      no complemented mixed-integer rounding cuts (mip_options::cmir_cuts off)\n"
+    "  --no-presolve       LPs: solve without the LP presolve (on by default; not used for MIPs)\n";
 
 /// First lines of the text summary: the model and the status.
 inline void print_header(const std::string& path, const lp::lp_problem& problem, termination t) {
@@ -92,8 +94,59 @@ inline int solve_mip(const lp::lp_problem& problem, const std::string& path, con
     return exit_code_for(t);
 }
 
+/// An LP with presolve (lp::solve_with_presolve): the final status, point and
+/// objective are the original LP's; the presolve's counts go to the JSON and summary.
+inline int solve_lp_presolved(const lp::lp_problem& problem, const std::string& path, const args& a,
+                              const lp::simplex_options& opt) {
+    const lp::presolved_solve r = lp::solve_with_presolve(problem, opt);
+    const termination t = r.status;
+    const bool has_point = t == termination::optimal;
+    const auto& ps = r.presolve;
+    if (a.has("--json")) {
+        nlohmann::json j = summary_json(problem, t, has_point, r.solver.objective(), r.seconds);
+        j["iterations"] = r.iterations;
+        nlohmann::json p;
+        p["outcome"] = lp::to_string(r.outcome);
+        p["rows_removed"] = ps.rows_removed;
+        p["columns_removed"] = ps.columns_removed;
+        p["nonzeros_removed"] = ps.nonzeros_removed;
+        p["passes"] = ps.passes;
+        p["empty_rows"] = ps.empty_rows;
+        p["empty_columns"] = ps.empty_columns;
+        p["fixed_columns"] = ps.fixed_columns;
+        p["singleton_rows"] = ps.singleton_rows;
+        p["forcing_rows"] = ps.forcing_rows;
+        p["redundant_rows"] = ps.redundant_rows;
+        p["redundant_sides"] = ps.redundant_sides;
+        p["free_column_singletons"] = ps.free_column_singletons;
+        p["implied_free_column_singletons"] = ps.implied_free_column_singletons;
+        p["dominated_columns"] = ps.dominated_columns;
+        p["seconds"] = ps.seconds;
+        p["reduced_iterations"] = r.reduced_iterations;
+        p["final_iterations"] = r.final_iterations;
+        p["fallback"] = r.fell_back ? nlohmann::json(r.fallback_reason) : nlohmann::json(nullptr);
+        j["presolve"] = p;
+        std::cout << j.dump() << "\n";
+    } else {
+        print_header(path, problem, t);
+        if (has_point) std::printf("objective   %.12g\n", r.solver.objective());
+        std::printf("iterations  %lld (reduced LP %lld, original LP warm %lld)\n", static_cast<long long>(r.iterations),
+                    static_cast<long long>(r.reduced_iterations), static_cast<long long>(r.final_iterations));
+        std::printf("presolve    %d rows, %d columns, %lld nonzeros removed in %d passes, %.3f s\n", ps.rows_removed,
+                    ps.columns_removed, static_cast<long long>(ps.nonzeros_removed), ps.passes, ps.seconds);
+        std::printf("            empty rows %d, empty columns %d, fixed %d, singleton rows %d, forcing %d, redundant %d,\n"
+                    "            redundant sides %d, free singletons %d, implied free %d, dominated %d\n",
+                    ps.empty_rows, ps.empty_columns, ps.fixed_columns, ps.singleton_rows, ps.forcing_rows,
+                    ps.redundant_rows, ps.redundant_sides, ps.free_column_singletons, ps.implied_free_column_singletons,
+                    ps.dominated_columns);
+        if (r.fell_back) std::printf("            fell back to the original LP: %s\n", r.fallback_reason.c_str());
+        std::printf("time        %.3f s\n", r.seconds);
+    }
+    return exit_code_for(t);
+}
+
 inline int solve_command(int argc, char** argv, const std::atomic<bool>& stop) {
-    args a(argc, argv, 2, {"--time-limit"}, {"--json", "--relax", "--quiet", "--no-knapsack-cuts", "--no-cmir-cuts", "--help"});
+    args a(argc, argv, 2, {"--time-limit"}, {"--json", "--relax", "--quiet", "--no-knapsack-cuts", "--no-cmir-cuts", "--no-presolve", "--help"});
     if (a.has("--help")) {
         std::cout << solve_usage;
         return exit_ok;
@@ -104,6 +157,7 @@ inline int solve_command(int argc, char** argv, const std::atomic<bool>& stop) {
     if (problem.is_mip() && !a.has("--relax")) return solve_mip(problem, path, a, stop);
     lp::simplex_options opt;
     opt.lim.time = budget::after_seconds(a.number("--time-limit", std::numeric_limits<double>::infinity(), true), &stop);
+    if (!a.has("--no-presolve")) return solve_lp_presolved(problem, path, a, opt);
     lp::simplex_solver solver(problem, opt);
     const termination t = solver.solve();
     const auto& st = solver.statistics();
@@ -112,6 +166,7 @@ inline int solve_command(int argc, char** argv, const std::atomic<bool>& stop) {
     if (a.has("--json")) {
         nlohmann::json j = summary_json(problem, t, has_point, solver.objective(), st.seconds);
         j["iterations"] = st.iterations;
+        j["presolve"] = nullptr;
         std::cout << j.dump() << "\n";
     } else {
         print_header(path, problem, t);
@@ -119,6 +174,7 @@ inline int solve_command(int argc, char** argv, const std::atomic<bool>& stop) {
         std::printf("iterations  %lld (primal %lld, dual %lld, bound flips %lld)\n",
                     static_cast<long long>(st.iterations), static_cast<long long>(st.primal_iterations),
                     static_cast<long long>(st.dual_iterations), static_cast<long long>(st.bound_flips));
+        std::printf("presolve    off\n");
         std::printf("time        %.3f s\n", st.seconds);
     }
     return exit_code_for(t);

@@ -180,6 +180,7 @@ TEST_CASE("presolve: random small LPs give the status and optimum of the unpreso
         total.singleton_rows += st.singleton_rows;
         total.forcing_rows += st.forcing_rows;
         total.redundant_rows += st.redundant_rows;
+        total.redundant_sides += st.redundant_sides;
         total.free_column_singletons += st.free_column_singletons;
         total.implied_free_column_singletons += st.implied_free_column_singletons;
         total.dominated_columns += st.dominated_columns;
@@ -235,7 +236,7 @@ TEST_CASE("presolve: random small LPs give the status and optimum of the unpreso
                        << "; warm final solves " << warm << " with " << final_iterations << " iterations");
     MESSAGE("rules: empty rows " << total.empty_rows << ", empty columns " << total.empty_columns << ", fixed "
                                  << total.fixed_columns << ", singleton rows " << total.singleton_rows << ", forcing "
-                                 << total.forcing_rows << ", redundant " << total.redundant_rows << ", free singletons "
+                                 << total.forcing_rows << ", redundant " << total.redundant_rows << ", redundant sides " << total.redundant_sides << ", free singletons "
                                  << total.free_column_singletons << ", implied free "
                                  << total.implied_free_column_singletons << ", dominated " << total.dominated_columns);
     CHECK(optimal > instances / 4);
@@ -250,6 +251,7 @@ TEST_CASE("presolve: random small LPs give the status and optimum of the unpreso
     CHECK(total.singleton_rows > 0);
     CHECK(total.forcing_rows > 0);
     CHECK(total.redundant_rows > 0);
+    CHECK(total.redundant_sides > 0);
     CHECK(total.free_column_singletons > 0);
     CHECK(total.implied_free_column_singletons > 0);
     CHECK(total.dominated_columns > 0);

@@ -29,6 +29,7 @@ struct presolve_statistics {
     int singleton_rows = 0;        ///< one nonzero: turned into bounds of its column
     int forcing_rows = 0;          ///< activity bounds meet a row bound: all its columns fixed
     int redundant_rows = 0;        ///< activity bounds inside the row bounds: dropped
+    int redundant_sides = 0;       ///< one row bound implied by the activity bounds: made infinite
     int free_column_singletons = 0;         ///< free column with one nonzero: substituted out with its row
     int implied_free_column_singletons = 0; ///< the same when the row implies the column's bounds
     int dominated_columns = 0;     ///< cost and signs say a bound is optimal: fixed there
@@ -71,12 +72,12 @@ public:
         init();
         for (int pass = 0; pass < opt_.max_passes && outcome_ == presolve_outcome::reduced; ++pass) {
             ++stats_.passes;
-            const int before = removed_count();
+            const int before = removed_count(), sides_before = stats_.redundant_sides;
             column_pass();
             if (outcome_ == presolve_outcome::reduced) row_pass();
             if (outcome_ == presolve_outcome::reduced) singleton_column_pass();
             if (outcome_ == presolve_outcome::reduced) dominated_pass();
-            const int done = removed_count() - before;
+            const int done = removed_count() - before + (stats_.redundant_sides - sides_before);
             const int left = active_rows_ + active_cols_;
             if (done == 0 || done * 1000 < left) break; // little changes
         }
@@ -323,9 +324,16 @@ private:
                 ++stats_.forcing_rows;
                 continue;
             }
-            if (amin >= rlo_[i] - slack(rlo_[i]) && amax <= rup_[i] + slack(rup_[i])) {
+            const bool lower_implied = amin >= rlo_[i] - slack(rlo_[i]), upper_implied = amax <= rup_[i] + slack(rup_[i]);
+            if (lower_implied && upper_implied) {
                 remove_row(i);
                 ++stats_.redundant_rows;
+            } else if (lower_implied && rlo_[i] != -inf) {
+                rlo_[i] = -inf;
+                ++stats_.redundant_sides;
+            } else if (upper_implied && rup_[i] != inf) {
+                rup_[i] = inf;
+                ++stats_.redundant_sides;
             }
         }
     }
