@@ -121,6 +121,7 @@ inline int solve_lp_presolved(const lp::lp_problem& problem, const std::string& 
         p["free_column_singletons"] = ps.free_column_singletons;
         p["implied_free_column_singletons"] = ps.implied_free_column_singletons;
         p["dominated_columns"] = ps.dominated_columns;
+        p["doubleton_equations"] = ps.doubleton_equations;
         p["seconds"] = ps.seconds;
         p["reduced_iterations"] = r.reduced_iterations;
         p["final_iterations"] = r.final_iterations;
@@ -135,10 +136,10 @@ inline int solve_lp_presolved(const lp::lp_problem& problem, const std::string& 
         std::printf("presolve    %d rows, %d columns, %lld nonzeros removed in %d passes, %.3f s\n", ps.rows_removed,
                     ps.columns_removed, static_cast<long long>(ps.nonzeros_removed), ps.passes, ps.seconds);
         std::printf("            empty rows %d, empty columns %d, fixed %d, singleton rows %d, forcing %d, redundant %d,\n"
-                    "            redundant sides %d, free singletons %d, implied free %d, dominated %d\n",
+                    "            redundant sides %d, free singletons %d, implied free %d, dominated %d, doubletons %d\n",
                     ps.empty_rows, ps.empty_columns, ps.fixed_columns, ps.singleton_rows, ps.forcing_rows,
                     ps.redundant_rows, ps.redundant_sides, ps.free_column_singletons, ps.implied_free_column_singletons,
-                    ps.dominated_columns);
+                    ps.dominated_columns, ps.doubleton_equations);
         if (r.fell_back) std::printf("            fell back to the original LP: %s\n", r.fallback_reason.c_str());
         std::printf("time        %.3f s\n", r.seconds);
     }

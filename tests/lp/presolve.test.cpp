@@ -184,6 +184,7 @@ TEST_CASE("presolve: random small LPs give the status and optimum of the unpreso
         total.free_column_singletons += st.free_column_singletons;
         total.implied_free_column_singletons += st.implied_free_column_singletons;
         total.dominated_columns += st.dominated_columns;
+        total.doubleton_equations += st.doubleton_equations;
         if (outcome == lp::presolve_outcome::infeasible) {
             ++proved_infeasible;
             CHECK(t0 == termination::infeasible); // a proof of infeasibility must be right
@@ -238,7 +239,8 @@ TEST_CASE("presolve: random small LPs give the status and optimum of the unpreso
                                  << total.fixed_columns << ", singleton rows " << total.singleton_rows << ", forcing "
                                  << total.forcing_rows << ", redundant " << total.redundant_rows << ", redundant sides " << total.redundant_sides << ", free singletons "
                                  << total.free_column_singletons << ", implied free "
-                                 << total.implied_free_column_singletons << ", dominated " << total.dominated_columns);
+                                 << total.implied_free_column_singletons << ", dominated " << total.dominated_columns
+                                 << ", doubletons " << total.doubleton_equations);
     CHECK(optimal > instances / 4);
     CHECK(infeasible > 0);
     CHECK(unbounded > 0);
@@ -255,6 +257,7 @@ TEST_CASE("presolve: random small LPs give the status and optimum of the unpreso
     CHECK(total.free_column_singletons > 0);
     CHECK(total.implied_free_column_singletons > 0);
     CHECK(total.dominated_columns > 0);
+    CHECK(total.doubleton_equations > 0);
 }
 
 TEST_CASE("presolve: a forcing row fixes its columns and postsolve restores them") {

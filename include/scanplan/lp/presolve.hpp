@@ -33,6 +33,7 @@ struct presolve_statistics {
     int free_column_singletons = 0;         ///< free column with one nonzero: substituted out with its row
     int implied_free_column_singletons = 0; ///< the same when the row implies the column's bounds
     int dominated_columns = 0;     ///< cost and signs say a bound is optimal: fixed there
+    int doubleton_equations = 0;   ///< a x + b y = c: y substituted out, its bounds moved to x
     int rows_removed = 0;
     int columns_removed = 0;
     std::int64_t nonzeros_removed = 0;
@@ -77,6 +78,7 @@ public:
             if (outcome_ == presolve_outcome::reduced) row_pass();
             if (outcome_ == presolve_outcome::reduced) singleton_column_pass();
             if (outcome_ == presolve_outcome::reduced) dominated_pass();
+            if (outcome_ == presolve_outcome::reduced) doubleton_pass();
             const int done = removed_count() - before + (stats_.redundant_sides - sides_before);
             const int left = active_rows_ + active_cols_;
             if (done == 0 || done * 1000 < left) break; // little changes
@@ -120,12 +122,14 @@ public:
     }
 
 private:
-    enum class kind : unsigned char { fix_column, drop_row, singleton_row, substitute };
+    enum class kind : unsigned char { fix_column, drop_row, singleton_row, substitute, doubleton };
 
     /// One reduction. fix_column: col, value, status. drop_row: row (its logical becomes basic).
     /// singleton_row: row, col, which bound of col it set (lower/upper, with the row's side).
     /// substitute: col from row (coef a), r the row activity chosen (NaN: choose in postsolve),
     /// the row's other entries, the bounds of row and column at the time.
+    /// doubleton: y = col eliminated by row (a y + a_x x = value, x = others[0]); set_lower /
+    /// set_upper say that x's bound came from y's, lower_side / upper_side y's status then.
     struct reduction {
         kind what = kind::fix_column;
         int row = -1, col = -1;
@@ -200,7 +204,6 @@ private:
             if (std::isfinite(rlo_[i])) rlo_[i] -= a * v;
             if (std::isfinite(rup_[i])) rup_[i] -= a * v;
             --row_count_[i];
-            ++stats_.nonzeros_removed;
         }
         offset_ += cost_[j] * v;
         fixed_value_[j] = v;
@@ -220,7 +223,6 @@ private:
         for (auto [j, a] : rows_[i]) {
             if (!col_on_[j]) continue;
             --col_count_[j];
-            ++stats_.nonzeros_removed;
         }
         row_on_[i] = 0;
         row_count_[i] = 0;
@@ -461,6 +463,107 @@ private:
         }
     }
 
+    /// Sets A(k, j) = v in both lists (v == 0 removes the entry).
+    void set_entry(int k, int j, double v) {
+        auto& row = rows_[k];
+        auto& col = cols_[j];
+        auto in_row = std::find_if(row.begin(), row.end(), [j](const auto& e) { return e.first == j; });
+        auto in_col = std::find_if(col.begin(), col.end(), [k](const auto& e) { return e.first == k; });
+        if (v == 0.0) {
+            if (in_row != row.end()) {
+                row.erase(in_row);
+                --row_count_[k];
+            }
+            if (in_col != col.end()) {
+                col.erase(in_col);
+                --col_count_[j];
+            }
+            return;
+        }
+        if (in_row != row.end()) in_row->second = v;
+        else {
+            row.emplace_back(j, v);
+            ++row_count_[k];
+        }
+        if (in_col != col.end()) in_col->second = v;
+        else {
+            col.emplace_back(k, v);
+            ++col_count_[j];
+        }
+    }
+
+    void doubleton_pass() {
+        const int m = orig_->num_rows();
+        for (int i = 0; i < m && outcome_ == presolve_outcome::reduced; ++i) {
+            if (!row_on_[i] || row_count_[i] != 2 || rlo_[i] != rup_[i]) continue;
+            int cj[2], n2 = 0;
+            double ca[2];
+            for (auto [j, a] : rows_[i])
+                if (col_on_[j] && n2 < 2) cj[n2] = j, ca[n2++] = a;
+            if (n2 != 2) continue;
+            // Eliminate the column with the larger |a| (multiplier at most 1), on a tie the shorter one.
+            int e = std::abs(ca[0]) > std::abs(ca[1]) ? 0 : std::abs(ca[1]) > std::abs(ca[0]) ? 1
+                    : col_count_[cj[0]] <= col_count_[cj[1]] ? 0 : 1;
+            const int y = cj[e], x = cj[1 - e];
+            const double ay = ca[e], ax = ca[1 - e], c = rlo_[i];
+            if (col_count_[y] > 20) continue; // fill-in into x's column
+            // y = (c - ax x)/ay; y in [ly, uy] gives ax x in [c - ay uy, c - ay ly] (ay > 0).
+            double lo_ax = ay > 0 ? c - ay * up_[y] : c - ay * lo_[y];
+            double up_ax = ay > 0 ? c - ay * lo_[y] : c - ay * up_[y];
+            double l = ax > 0 ? lo_ax / ax : up_ax / ax, u = ax > 0 ? up_ax / ax : lo_ax / ax;
+            if (std::isnan(l)) l = -inf;
+            if (std::isnan(u)) u = inf;
+            reduction r;
+            r.what = kind::doubleton;
+            r.row = i;
+            r.col = y;
+            r.a = ay;
+            r.value = c;
+            r.others.emplace_back(x, ax);
+            // x's bound from y's: y sits at the bound that puts x at its own.
+            const basis_status y_for_x_lower = (ax > 0) == (ay > 0) ? basis_status::at_upper : basis_status::at_lower;
+            const basis_status y_for_x_upper = y_for_x_lower == basis_status::at_upper ? basis_status::at_lower
+                                                                                     : basis_status::at_upper;
+            if (l > -inf && (lo_[x] == -inf || l > lo_[x] + slack(lo_[x]))) {
+                lo_[x] = l;
+                r.set_lower = true;
+                r.lower_side = y_for_x_lower;
+            }
+            if (u < inf && (up_[x] == inf || u < up_[x] - slack(up_[x]))) {
+                up_[x] = u;
+                r.set_upper = true;
+                r.upper_side = y_for_x_upper;
+            }
+            if (lo_[x] > up_[x]) {
+                if (lo_[x] > up_[x] + opt_.infeasible_tol * (1 + std::abs(up_[x]))) return fail(presolve_outcome::infeasible);
+                if (r.set_lower) up_[x] = lo_[x]; else lo_[x] = up_[x];
+            }
+            // Cost and the other rows of y.
+            const double ratio = ax / ay;
+            cost_[x] -= cost_[y] * ratio;
+            offset_ += cost_[y] * c / ay;
+            const std::vector<std::pair<int, double>> ycol = cols_[y];
+            remove_row(i, false);
+            for (auto [k, aky] : ycol) {
+                if (!row_on_[k]) continue;
+                double akx = 0;
+                for (auto [j, v] : rows_[k])
+                    if (j == x) akx = v;
+                double nv = akx - aky * ratio;
+                if (std::abs(nv) <= 1e-12 * std::max(std::abs(akx), std::abs(aky * ratio))) nv = 0.0;
+                set_entry(k, x, nv);
+                if (std::isfinite(rlo_[k])) rlo_[k] -= aky * c / ay;
+                if (std::isfinite(rup_[k])) rup_[k] -= aky * c / ay;
+                --row_count_[k]; // y leaves the row
+            }
+            col_on_[y] = 0;
+            col_count_[y] = 0;
+            --active_cols_;
+            stack_.push_back(std::move(r));
+            ++stats_.doubleton_equations;
+        }
+    }
+
     void build_reduced() {
         const lp_problem& p = *orig_;
         reduced_ = lp_problem{};
@@ -494,6 +597,8 @@ private:
         }
         reduced_.matrix = csc_matrix::from_triplets(static_cast<int>(row_origin_.size()),
                                                     static_cast<int>(col_origin_.size()), std::move(t));
+        stats_.nonzeros_removed = static_cast<std::int64_t>(p.matrix.nonzeros()) -
+                                  static_cast<std::int64_t>(reduced_.matrix.nonzeros());
     }
 
     void undo(const reduction& r, solution& s) const {
@@ -516,6 +621,22 @@ private:
             } else if (cs == basis_status::at_upper && r.set_upper) {
                 s.b.col_status[r.col] = basis_status::basic;
                 s.b.row_status[r.row] = r.upper_side;
+            }
+            break;
+        }
+        case kind::doubleton: {
+            const int x = r.others[0].first;
+            const double ax = r.others[0].second;
+            s.x[r.col] = (r.value - ax * s.x[x]) / r.a;
+            const basis_status xs = s.b.col_status[x];
+            s.b.row_status[r.row] = basis_status::at_lower; // an equality
+            s.b.col_status[r.col] = basis_status::basic;
+            if (xs == basis_status::at_lower && r.set_lower) {
+                s.b.col_status[x] = basis_status::basic;
+                s.b.col_status[r.col] = r.lower_side;
+            } else if (xs == basis_status::at_upper && r.set_upper) {
+                s.b.col_status[x] = basis_status::basic;
+                s.b.col_status[r.col] = r.upper_side;
             }
             break;
         }
