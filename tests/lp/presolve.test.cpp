@@ -161,7 +161,7 @@ TEST_CASE("presolve: random small LPs give the status and optimum of the unpreso
     std::mt19937 rng(424242u);
     lp::presolve_statistics total;
     int optimal = 0, infeasible = 0, unbounded = 0, proved_infeasible = 0, proved_unbounded = 0, warm = 0;
-    std::int64_t final_iterations = 0;
+    std::int64_t final_iterations = 0, repairs = 0;
     const int instances = 4000;
     for (int k = 0; k < instances; ++k) {
         const lp::lp_problem p = random_lp(rng, k % 9);
@@ -227,14 +227,18 @@ TEST_CASE("presolve: random small LPs give the status and optimum of the unpreso
             ++optimal;
             CHECK(r.solver.objective() == doctest::Approx(plain.objective()).epsilon(1e-7));
             CHECK(max_violation(p, r.solver.primal()) <= 1e-7);
-            if (!r.fell_back) ++warm, final_iterations += r.final_iterations;
+            if (!r.fell_back) {
+                ++warm, final_iterations += r.final_iterations;
+                repairs += r.solver.statistics().basis_repairs;
+            }
         }
         infeasible += t0 == termination::infeasible;
         unbounded += t0 == termination::unbounded;
     }
     MESSAGE("optimal " << optimal << ", infeasible " << infeasible << ", unbounded " << unbounded
                        << "; presolve proved infeasible " << proved_infeasible << ", unbounded " << proved_unbounded
-                       << "; warm final solves " << warm << " with " << final_iterations << " iterations");
+                       << "; warm final solves " << warm << " with " << final_iterations << " iterations, "
+                       << repairs << " basis repairs");
     MESSAGE("rules: empty rows " << total.empty_rows << ", empty columns " << total.empty_columns << ", fixed "
                                  << total.fixed_columns << ", singleton rows " << total.singleton_rows << ", forcing "
                                  << total.forcing_rows << ", redundant " << total.redundant_rows << ", redundant sides " << total.redundant_sides << ", free singletons "

@@ -5,6 +5,8 @@
 #include "../core/status.hpp"
 #include "../core/budget.hpp"
 #include "basis.hpp"
+#include "detail/basis_factor.hpp"
+#include "detail/simplex_basis.hpp"
 #include "lp_problem.hpp"
 #include "simplex.hpp"
 #include "simplex_options.hpp"
@@ -60,6 +62,9 @@ struct presolve_options {
     double feasibility_tol = 1e-9; ///< slack of the activity-bound and bound tests (relative to 1 + |bound|)
     double infeasible_tol = 1e-6;  ///< violation that counts as proved infeasible
     double pivot_ratio = 1e-3;     ///< a substituted singleton's |a| against the largest |a| of its row
+    bool column_singletons = true; ///< free and implied-free column singletons
+    bool dominated_columns = true;
+    bool doubleton_equations = true;
 };
 
 /// Reduces an LP, keeps a stack of the reductions, and maps a solution (point and
@@ -76,9 +81,9 @@ public:
             const int before = removed_count(), sides_before = stats_.redundant_sides;
             column_pass();
             if (outcome_ == presolve_outcome::reduced) row_pass();
-            if (outcome_ == presolve_outcome::reduced) singleton_column_pass();
-            if (outcome_ == presolve_outcome::reduced) dominated_pass();
-            if (outcome_ == presolve_outcome::reduced) doubleton_pass();
+            if (outcome_ == presolve_outcome::reduced && opt_.column_singletons) singleton_column_pass();
+            if (outcome_ == presolve_outcome::reduced && opt_.dominated_columns) dominated_pass();
+            if (outcome_ == presolve_outcome::reduced && opt_.doubleton_equations) doubleton_pass();
             const int done = removed_count() - before + (stats_.redundant_sides - sides_before);
             const int left = active_rows_ + active_cols_;
             if (done == 0 || done * 1000 < left) break; // little changes
@@ -105,7 +110,9 @@ public:
 
     /// Maps the reduced LP's primal values and basis back to the original
     /// (undoing the stack from the last reduction to the first).
-    solution postsolve(std::span<const double> xr, const basis& br) const {
+    /// swaps = false keeps the eliminated column of every doubleton basic (a basis that
+    /// is nonsingular by construction when the other is numerically singular).
+    solution postsolve(std::span<const double> xr, const basis& br, bool swaps = true) const {
         const int n = orig_->num_cols(), m = orig_->num_rows();
         solution s;
         s.x = fixed_value_;
@@ -117,7 +124,7 @@ public:
         }
         if (!br.row_status.empty())
             for (int k = 0; k < static_cast<int>(row_origin_.size()); ++k) s.b.row_status[row_origin_[k]] = br.row_status[k];
-        for (auto it = stack_.rbegin(); it != stack_.rend(); ++it) undo(*it, s);
+        for (auto it = stack_.rbegin(); it != stack_.rend(); ++it) undo(*it, s, swaps);
         return s;
     }
 
@@ -550,7 +557,7 @@ private:
                 for (auto [j, v] : rows_[k])
                     if (j == x) akx = v;
                 double nv = akx - aky * ratio;
-                if (std::abs(nv) <= 1e-12 * std::max(std::abs(akx), std::abs(aky * ratio))) nv = 0.0;
+                if (std::abs(nv) <= 1e-9 * std::max(std::abs(akx), std::abs(aky * ratio))) nv = 0.0;
                 set_entry(k, x, nv);
                 if (std::isfinite(rlo_[k])) rlo_[k] -= aky * c / ay;
                 if (std::isfinite(rup_[k])) rup_[k] -= aky * c / ay;
@@ -601,7 +608,7 @@ private:
                                   static_cast<std::int64_t>(reduced_.matrix.nonzeros());
     }
 
-    void undo(const reduction& r, solution& s) const {
+    void undo(const reduction& r, solution& s, bool swaps) const {
         switch (r.what) {
         case kind::fix_column:
             s.x[r.col] = r.value;
@@ -631,6 +638,7 @@ private:
             const basis_status xs = s.b.col_status[x];
             s.b.row_status[r.row] = basis_status::at_lower; // an equality
             s.b.col_status[r.col] = basis_status::basic;
+            if (!swaps) break;
             if (xs == basis_status::at_lower && r.set_lower) {
                 s.b.col_status[x] = basis_status::basic;
                 s.b.col_status[r.col] = r.lower_side;
@@ -670,6 +678,29 @@ private:
     }
 };
 
+/// Whether the basis matrix of b (columns of A, -I for the logicals, each scaled to
+/// unit max norm) passes a fresh sparse LU with the simplex's residual check.
+inline bool basis_factorizes(const lp_problem& p, const basis& b) {
+    std::vector<Eigen::Triplet<double>> t;
+    int k = 0;
+    for (int j = 0; j < p.num_cols(); ++j) {
+        if (b.col_status[j] != basis_status::basic) continue;
+        double big = 0;
+        for (int q = p.matrix.start[j]; q < p.matrix.start[j + 1]; ++q) big = std::max(big, std::abs(p.matrix.value[q]));
+        for (int q = p.matrix.start[j]; q < p.matrix.start[j + 1]; ++q)
+            t.emplace_back(p.matrix.index[q], k, p.matrix.value[q] / big);
+        ++k;
+    }
+    for (int i = 0; i < p.num_rows(); ++i)
+        if (b.row_status[i] == basis_status::basic) t.emplace_back(i, k++, -1.0);
+    if (k != p.num_rows()) return false;
+    detail::basis_factor::sparse m(p.num_rows(), p.num_rows());
+    m.setFromTriplets(t.begin(), t.end());
+    m.makeCompressed();
+    detail::basis_factor f;
+    return f.factorize(m, detail::factor_accuracy);
+}
+
 /// The answer of solve_with_presolve: the original problem's solver after its final solve.
 struct presolved_solve {
     termination status = termination::not_solved;
@@ -677,6 +708,7 @@ struct presolved_solve {
     presolve_statistics presolve;
     bool fell_back = false;           ///< the original was solved from the slack basis
     std::string fallback_reason;      ///< why (a presolve proof, the reduced LP's status, the final status)
+    int singular_bases = 0;           ///< postsolved bases the LU refused (0, 1: the swap-free one used, 2: slack basis)
     std::int64_t reduced_iterations = 0;
     std::int64_t final_iterations = 0; ///< of the warm (or fallback) solve of the original
     std::int64_t iterations = 0;       ///< all simplex iterations
@@ -720,9 +752,15 @@ inline presolved_solve solve_with_presolve(const lp_problem& p, const simplex_op
         if (rt != termination::optimal) {
             fallback(std::string("reduced LP ") + std::string(to_string(rt)));
         } else {
-            const presolver::solution s = pre.postsolve(xr, br);
-            if (s.b.basic_count() == p.num_rows())
-                out.solver.set_basis(s.b);
+            presolver::solution s = pre.postsolve(xr, br);
+            // A basis the LU refuses would go to the simplex's dense repair: try the one
+            // without doubleton swaps, else start the original from its slack basis.
+            if (!basis_factorizes(p, s.b)) {
+                ++out.singular_bases;
+                s = pre.postsolve(xr, br, false);
+                if (!basis_factorizes(p, s.b)) ++out.singular_bases;
+            }
+            if (out.singular_bases < 2) out.solver.set_basis(s.b);
             out.status = out.solver.solve();
             out.final_iterations = out.solver.statistics().iterations;
             if (out.status == termination::numerical_error) fallback("warm solve of the original: numerical_error");
