@@ -125,6 +125,7 @@ inline int solve_lp_presolved(const lp::lp_problem& problem, const std::string& 
         p["seconds"] = ps.seconds;
         p["reduced_iterations"] = r.reduced_iterations;
         p["final_iterations"] = r.final_iterations;
+        p["singular_bases"] = r.singular_bases;
         p["fallback"] = r.fell_back ? nlohmann::json(r.fallback_reason) : nlohmann::json(nullptr);
         j["presolve"] = p;
         std::cout << j.dump() << "\n";
