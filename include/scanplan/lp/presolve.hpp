@@ -62,6 +62,7 @@ struct presolve_options {
     double feasibility_tol = 1e-9; ///< slack of the activity-bound and bound tests (relative to 1 + |bound|)
     double infeasible_tol = 1e-6;  ///< violation that counts as proved infeasible
     double pivot_ratio = 1e-3;     ///< a substituted singleton's |a| against the largest |a| of its row
+    bool forcing_rows = true;
     bool column_singletons = true; ///< free and implied-free column singletons
     bool dominated_columns = true;
     bool doubleton_equations = true;
@@ -320,7 +321,7 @@ private:
                 return fail(presolve_outcome::infeasible);
             const bool force_min = std::isfinite(amin) && std::isfinite(rup_[i]) && amin >= rup_[i] - slack(rup_[i]);
             const bool force_max = std::isfinite(amax) && std::isfinite(rlo_[i]) && amax <= rlo_[i] + slack(rlo_[i]);
-            if (force_min || force_max) {
+            if ((force_min || force_max) && opt_.forcing_rows) {
                 // Every column of the row sits at the bound that gives the extreme activity.
                 std::vector<std::pair<int, double>> members;
                 for (auto [j, a] : rows_[i])
