@@ -113,7 +113,11 @@ public:
     /// (undoing the stack from the last reduction to the first).
     /// swaps = false keeps the eliminated column of every doubleton basic (a basis that
     /// is nonsingular by construction when the other is numerically singular).
-    solution postsolve(std::span<const double> xr, const basis& br, bool swaps = true) const {
+    /// yr (optional): the reduced LP's row duals; with them a forcing row whose columns
+    /// would be dual infeasible with a zero dual gets the dual that fixes the worst one,
+    /// that column basic and the row nonbasic (duals of rows removed later count as 0).
+    solution postsolve(std::span<const double> xr, const basis& br, bool swaps = true,
+                       std::span<const double> yr = {}) const {
         const int n = orig_->num_cols(), m = orig_->num_rows();
         solution s;
         s.x = fixed_value_;
@@ -125,7 +129,12 @@ public:
         }
         if (!br.row_status.empty())
             for (int k = 0; k < static_cast<int>(row_origin_.size()); ++k) s.b.row_status[row_origin_[k]] = br.row_status[k];
-        for (auto it = stack_.rbegin(); it != stack_.rend(); ++it) undo(*it, s, swaps);
+        std::vector<double> y;
+        if (!yr.empty() || row_origin_.empty()) {
+            y.assign(m, 0.0);
+            for (int k = 0; k < static_cast<int>(row_origin_.size()); ++k) y[row_origin_[k]] = sense_ * yr[k];
+        }
+        for (auto it = stack_.rbegin(); it != stack_.rend(); ++it) undo(*it, s, swaps, y);
         return s;
     }
 
@@ -147,6 +156,9 @@ private:
         basis_status lower_side = basis_status::at_lower, upper_side = basis_status::at_upper;
         double rlo = 0, rup = 0, clo = 0, cup = 0;
         std::vector<std::pair<int, double>> others;
+        // forcing row (a drop_row with others = its columns): their costs and active entries then
+        std::vector<double> member_cost;
+        std::vector<std::vector<std::pair<int, double>>> member_cols;
     };
 
     const lp_problem* orig_;
@@ -327,6 +339,17 @@ private:
                 for (auto [j, a] : rows_[i])
                     if (col_on_[j]) members.emplace_back(j, a);
                 remove_row(i);
+                {
+                    reduction& fr = stack_.back();
+                    fr.others = members;
+                    fr.status = force_min ? basis_status::at_upper : basis_status::at_lower;
+                    for (auto [j, a] : members) {
+                        fr.member_cost.push_back(cost_[j]);
+                        fr.member_cols.emplace_back();
+                        for (auto [k, v] : cols_[j])
+                            if (row_on_[k]) fr.member_cols.back().emplace_back(k, v);
+                    }
+                }
                 for (auto [j, a] : members) {
                     const bool lower = (a > 0) == force_min;
                     remove_fixed_column(j, lower ? lo_[j] : up_[j], lower ? basis_status::at_lower : basis_status::at_upper);
@@ -609,7 +632,28 @@ private:
                                   static_cast<std::int64_t>(reduced_.matrix.nonzeros());
     }
 
-    void undo(const reduction& r, solution& s, bool swaps) const {
+    /// Forcing row at its upper bound (status at_upper, minimization form): y_i <= 0 and
+    /// y_i <= d0_j / a_ij for every column j of the row; at its lower: the mirror image.
+    void forcing_duals(const reduction& r, solution& s, std::vector<double>& y) const {
+        const bool upper = r.status == basis_status::at_upper;
+        double best = 0.0;
+        int pick = -1;
+        for (std::size_t q = 0; q < r.others.size(); ++q) {
+            const auto [j, a] = r.others[q];
+            if (s.b.col_status[j] == basis_status::basic) return; // another undo made it basic
+            double d0 = r.member_cost[q];
+            for (auto [k, v] : r.member_cols[q])
+                if (k != r.row) d0 -= v * y[k];
+            const double ratio = d0 / a;
+            if (upper ? ratio < best : ratio > best) best = ratio, pick = static_cast<int>(q);
+        }
+        if (pick < 0) return;
+        s.b.col_status[r.others[pick].first] = basis_status::basic;
+        s.b.row_status[r.row] = r.status;
+        y[r.row] = best;
+    }
+
+    void undo(const reduction& r, solution& s, bool swaps, std::vector<double>& y) const {
         switch (r.what) {
         case kind::fix_column:
             s.x[r.col] = r.value;
@@ -617,6 +661,7 @@ private:
             break;
         case kind::drop_row:
             s.b.row_status[r.row] = basis_status::basic;
+            if (!r.member_cols.empty() && !y.empty()) forcing_duals(r, s, y);
             break;
         case kind::singleton_row: {
             // The row's logical is basic unless the column is nonbasic at a bound this row set:
@@ -740,7 +785,7 @@ inline presolved_solve solve_with_presolve(const lp_problem& p, const simplex_op
         fallback(std::string("presolve found the LP ") + to_string(out.outcome));
     } else {
         const lp_problem& red = pre.reduced();
-        std::vector<double> xr;
+        std::vector<double> xr, yr;
         basis br;
         termination rt = termination::optimal;
         if (red.num_cols() > 0) {
@@ -748,17 +793,18 @@ inline presolved_solve solve_with_presolve(const lp_problem& p, const simplex_op
             rt = rs.solve();
             out.reduced_iterations = rs.statistics().iterations;
             xr = rs.primal();
+            yr = rs.row_duals();
             br = rs.get_basis();
         }
         if (rt != termination::optimal) {
             fallback(std::string("reduced LP ") + std::string(to_string(rt)));
         } else {
-            presolver::solution s = pre.postsolve(xr, br);
+            presolver::solution s = pre.postsolve(xr, br, true, yr);
             // A basis the LU refuses would go to the simplex's dense repair: try the one
             // without doubleton swaps, else start the original from its slack basis.
             if (!basis_factorizes(p, s.b)) {
                 ++out.singular_bases;
-                s = pre.postsolve(xr, br, false);
+                s = pre.postsolve(xr, br, false, yr);
                 if (!basis_factorizes(p, s.b)) ++out.singular_bases;
             }
             if (out.singular_bases < 2) out.solver.set_basis(s.b);
