@@ -336,7 +336,8 @@ TEST_CASE("presolve: Netlib czprob, sctap3, ship12l, woodw, nesm, perold") {
 
 TEST_SUITE("long") {
 TEST_CASE("presolve: the larger Netlib LPs reach their known optima") {
-    for (const char* name : {"25fv47", "80bau3b", "bnl2", "cycle", "d2q06c", "degen3", "greenbea", "pilot", "pilot87"}) {
+    for (const char* name : {"25fv47", "80bau3b", "bnl2", "cycle", "d2q06c", "degen3", "greenbea", "pilot", "pilot87",
+                             "maros-r7", "fit2p", "dfl001"}) {
         const std::string shown = name;
         CAPTURE(shown);
         check_netlib_presolved(std::string("netlib-large/") + name + ".mps.gz");
