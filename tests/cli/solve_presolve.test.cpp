@@ -8,7 +8,9 @@
 
 #include "../support/known_answers.hpp"
 #include "../support/run_process.hpp"
+#include "../support/temp_dir.hpp"
 
+#include <fstream>
 #include <string>
 
 namespace {
@@ -43,6 +45,27 @@ TEST_CASE("scanplan solve presolves an LP by default; --no-presolve does not") {
     CHECK(summary.find("presolve    " + std::to_string(p["rows_removed"].get<int>()) + " rows, " +
                        std::to_string(p["columns_removed"].get<int>()) + " columns") != std::string::npos);
     CHECK(solve("netlib/recipe.mps.gz", "--no-presolve").find("presolve    off") != std::string::npos);
+}
+
+TEST_CASE("scanplan solve: a presolve proof of infeasibility is checked by solving the original") {
+    // x + y >= 5 with y <= 2 and the singleton row x <= 1: infeasible, found by the presolve.
+    scanplan::test::temp_dir dir;
+    const std::string file = (dir.path() / "inf.mps").string();
+    std::ofstream(file) << "NAME          INF\nROWS\n N  COST\n G  R1\n L  R2\nCOLUMNS\n"
+                           "    X         COST         1.0   R1           1.0\n"
+                           "    X         R2           1.0\n"
+                           "    Y         COST         1.0   R1           1.0\n"
+                           "RHS\n    RHS       R1           5.0   R2           1.0\n"
+                           "BOUNDS\n UP BND       Y            2.0\nENDATA\n";
+    const auto r = scanplan::test::run_process(std::string(SCANPLAN_CLI) + " solve " + file + " --json");
+    CHECK(r.exit_code == 3);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["status"] == "infeasible");
+    CHECK(j["presolve"]["outcome"] == "infeasible");
+    CHECK(j["presolve"]["fallback"].is_string());
+    const auto off = scanplan::test::run_process(std::string(SCANPLAN_CLI) + " solve " + file + " --json --no-presolve");
+    CHECK(off.exit_code == 3);
+    CHECK(nlohmann::json::parse(off.out)["status"] == "infeasible");
 }
 
 #endif
