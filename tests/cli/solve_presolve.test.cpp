@@ -24,7 +24,7 @@ std::string solve(const std::string& file, const std::string& flags, bool with_s
 
 } // namespace
 
-TEST_CASE("scanplan solve presolves an LP by default; --no-presolve does not") {
+TEST_CASE("scanplan solve presolves an LP by default, --no-presolve does not") {
     // recipe: the presolve removes rows and columns (fixed columns, singleton rows).
     const auto on = nlohmann::json::parse(solve("netlib/recipe.mps.gz", "--json"));
     const auto off = nlohmann::json::parse(solve("netlib/recipe.mps.gz", "--json --no-presolve"));
