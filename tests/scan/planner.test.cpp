@@ -1023,3 +1023,90 @@ TEST_CASE("the tour level on a core of its edges reaches the brute-force optimum
     CHECK(passes > 0);
     CHECK(shores_checked > 0);
 }
+
+TEST_CASE("is_network_plan agrees with the definition on every standpoint set (coverage, fixed, Definition 1)") {
+    // Every subset of the 12 grid candidates, random rows, a fixed standpoint, k = 1, 2, 3.
+    std::mt19937 rng(2412);
+    int accepted[4] = {0, 0, 0, 0};
+    for (int instance = 0; instance < 4; ++instance) {
+        auto g = grid_scene(random_rows(rng, 2, 3, 4), instance % 2 == 0);
+        g.fixed = {static_cast<int>(rng() % 12)};
+        const int n = static_cast<int>(g.candidates.size());
+        std::vector<std::vector<int>> adj(n);
+        for (const auto& e : g.registrability) adj[e.p].push_back(e.q), adj[e.q].push_back(e.p);
+        for (int k : {1, 2, 3}) {
+            scan::plan_options opt;
+            opt.redundancy = k;
+            const auto np = scan::detail::scene_network(g, opt);
+            for (int mask = 1; mask < (1 << n); ++mask) {
+                std::vector<int> chosen;
+                std::vector<char> on(n, 0);
+                for (int v = 0; v < n; ++v)
+                    if (mask >> v & 1) chosen.push_back(v), on[v] = 1;
+                const bool expected = on[g.fixed[0]] && covers(g, chosen) && connected(g, chosen) &&
+                                      after_pruning_k_edge_connected(g, chosen, np.redundancy);
+                CAPTURE(instance);
+                CAPTURE(k);
+                CAPTURE(mask);
+                CHECK(scan::detail::is_network_plan(np, adj, on) == expected);
+                accepted[k] += expected ? 1 : 0;
+            }
+        }
+    }
+    CHECK(accepted[1] > accepted[2]); // the levels differ, so the check is exercised at each
+    CHECK(accepted[2] > accepted[3]);
+    CHECK(accepted[3] > 0);
+}
+
+TEST_CASE("count-keeping swaps: as many standpoints, still a plan, a route never longer, shorter on some scenes") {
+    // From each brute-force plan of the fewest standpoints (as level 1 might return it), in its
+    // best route: the swapped set is a plan of the same size, keeps the fixed standpoints, and its
+    // exact route (brute force) is no longer; on some starts it is strictly shorter.
+    std::mt19937 rng(1224);
+    int starts = 0, shortened = 0;
+    for_each_random_grid_case(rng, 6, [&](const geometry::scene_geometry& g, int k, bool closed) {
+        const auto [count, best] = brute_force_plan(g, k, closed);
+        if (count < 2) return;
+        const int n = static_cast<int>(g.candidates.size());
+        scan::plan_options opt;
+        opt.redundancy = k;
+        opt.closed_tour = closed;
+        const auto np = scan::detail::scene_network(g, opt);
+        std::vector<std::vector<int>> adj(n);
+        for (auto [a, b] : np.registration) adj[a].push_back(b), adj[b].push_back(a);
+        auto fixed_only = g;
+        int here = 0; // starts from this case: the first 30 in mask order
+        for (unsigned mask = 1; mask < (1u << n) && here < 30; ++mask) {
+            if (std::popcount(mask) != count) continue;
+            std::vector<int> chosen;
+            std::vector<char> on(n, 0);
+            for (int v = 0; v < n; ++v)
+                if (mask >> v & 1) chosen.push_back(v), on[v] = 1;
+            if (!scan::detail::is_network_plan(np, adj, on)) continue;
+            // The exact route over exactly these standpoints: every one of them fixed.
+            fixed_only.fixed = chosen;
+            const double before = brute_force_plan(fixed_only, k, closed).second;
+            const auto route = scan::detail::exact_route_over(g, chosen, opt);
+            REQUIRE(route.tsp.status == termination::optimal);
+            const auto swapped = scan::detail::shorter_route_by_swaps(
+                np, route.order, closed, [&](int a, int b) { return g.routes(a, b); }, opt.lim);
+            std::vector<int> set = swapped;
+            std::sort(set.begin(), set.end());
+            CHECK(std::adjacent_find(set.begin(), set.end()) == set.end());
+            REQUIRE(static_cast<int>(set.size()) == count);
+            for (int f : g.fixed) CHECK(std::binary_search(set.begin(), set.end(), f));
+            CHECK(covers(g, set));
+            CHECK(connected(g, set));
+            CHECK(after_pruning_k_edge_connected(g, set, k));
+            fixed_only.fixed = set;
+            const double after = brute_force_plan(fixed_only, k, closed).second;
+            CHECK(after <= before + 1e-9);
+            CHECK(after >= best - 1e-9);
+            ++starts, ++here;
+            shortened += after < before - 1e-9 ? 1 : 0;
+        }
+    });
+    CHECK(starts >= 50);
+    CHECK(shortened > 0);
+    MESSAGE(starts << " starts, " << shortened << " shortened");
+}

@@ -6,6 +6,7 @@
 #include "../../graph/tsp.hpp"
 #include "../plan.hpp"
 #include "../plan_options.hpp"
+#include "count_keeping_swaps.hpp"
 #include "cover_level.hpp"
 #include "coverage_rows.hpp"
 #include "dominance.hpp"
@@ -107,9 +108,55 @@ inline level_result fewest_standpoints(const geometry::scene_geometry& g, const 
 }
 
 
+/// The exact route over `chosen` (candidate ids): the TSP over them, with a
+/// dummy city at distance 0 for an open route. `order` is in route order
+/// (candidate ids); `unreachable` names a pair with no route between them
+/// (then nothing is solved).
+struct exact_route {
+    std::vector<int> order;
+    graph::tsp_result tsp;
+    std::string unreachable;
+};
+
+inline exact_route exact_route_over(const geometry::scene_geometry& g, const std::vector<int>& chosen,
+                                    const plan_options& opt) {
+    exact_route out;
+    const int k = static_cast<int>(chosen.size());
+    const bool open = !opt.closed_tour;
+    const int cities = k + (open ? 1 : 0);
+    auto d = [&](int i, int j) -> double {
+        if (i == j) return 0.0;
+        if (open && (i == k || j == k)) return 0.0;
+        return g.routes(chosen[i], chosen[j]);
+    };
+    for (int i = 0; i < k; ++i)
+        for (int j = i + 1; j < k; ++j)
+            if (!(d(i, j) < geometry::geodesic_routes::unreachable)) {
+                out.unreachable = "standpoints " + std::to_string(chosen[i]) + " and " + std::to_string(chosen[j]) +
+                                  " cannot be reached from each other inside the routable region";
+                return out;
+            }
+    graph::tsp_options to;
+    to.lim = opt.lim;
+    to.log = opt.log;
+    out.tsp = graph::solve_tsp(cities, d, to);
+    out.order = out.tsp.tour;
+    if (open) { // rotate so the dummy is last, then drop it
+        const auto it = std::find(out.order.begin(), out.order.end(), k);
+        std::rotate(out.order.begin(), it + 1, out.order.end());
+        out.order.pop_back();
+    }
+    for (int& c : out.order) c = chosen[c];
+    return out;
+}
+
 /// The fewest standpoints, then the exact tour through them: TwoStep's plan
 /// (solve_two_step), and the start of OneStep and LocalSearch when they are
-/// given none. `start` is level 1's MIP start (see solve_two_step).
+/// given none. `start` is level 1's MIP start (see solve_two_step). The
+/// default formulation then breaks the tie among plans of that count toward
+/// short routes: one-for-one swaps over all candidates that keep coverage and
+/// the network (shorter_route_by_swaps), and the exact tour over the set they
+/// reach when it is shorter; the paper formulation keeps level 1's set.
 inline plan fewest_then_shortest_tour(const geometry::scene_geometry& g, const plan_options& opt, const plan* start) {
     check_plan_options(opt);
     const stopwatch clock;
@@ -135,42 +182,38 @@ inline plan fewest_then_shortest_tour(const geometry::scene_geometry& g, const p
         out.time_s = clock.elapsed_s();
         return out;
     }
-    const std::vector<int>& chosen = l1.chosen;
-
-    // Level 2: exact tour over the chosen standpoints (a dummy city at distance 0 opens it).
-    const int k = static_cast<int>(chosen.size());
-    const bool open = !opt.closed_tour;
-    const int cities = k + (open ? 1 : 0);
-    auto d = [&](int i, int j) -> double {
-        if (i == j) return 0.0;
-        if (open && (i == k || j == k)) return 0.0;
-        return g.routes(chosen[i], chosen[j]);
-    };
-    for (int i = 0; i < k; ++i)
-        for (int j = i + 1; j < k; ++j)
-            if (!(d(i, j) < geometry::geodesic_routes::unreachable)) {
-                out.status = termination::infeasible;
-                out.reason = "standpoints " + std::to_string(chosen[i]) + " and " + std::to_string(chosen[j]) +
-                             " cannot be reached from each other inside the routable region";
-                out.time_s = clock.elapsed_s();
-                return out;
-            }
-    graph::tsp_options to;
-    to.lim = opt.lim;
-    to.log = opt.log;
-    const graph::tsp_result r = graph::solve_tsp(cities, d, to);
-    out.nodes += r.nodes;
-    std::vector<int> order = r.tour;
-    if (open) { // rotate so the dummy is last, then drop it
-        const auto it = std::find(order.begin(), order.end(), k);
-        std::rotate(order.begin(), it + 1, order.end());
-        order.pop_back();
+    // Level 2: the exact tour over the chosen standpoints.
+    exact_route route = exact_route_over(g, l1.chosen, opt);
+    if (!route.unreachable.empty()) {
+        out.status = termination::infeasible;
+        out.reason = route.unreachable;
+        out.time_s = clock.elapsed_s();
+        return out;
     }
-    for (int& c : order) c = chosen[c];
-    set_route(out, g, std::move(order));
+    out.nodes += route.tsp.nodes;
+    if (opt.formulation != plan_formulation::paper && route.order.size() >= 2 && !opt.lim.time.exhausted()) {
+        const network_problem whole = scene_network(g, opt);
+        const double before = route_length(g, route.order, opt.closed_tour);
+        std::vector<int> swapped = shorter_route_by_swaps(
+            whole, route.order, opt.closed_tour, [&](int a, int b) { return g.routes(a, b); }, opt.lim);
+        std::sort(swapped.begin(), swapped.end());
+        if (swapped != l1.chosen) {
+            exact_route other = exact_route_over(g, swapped, opt);
+            if (other.unreachable.empty()) {
+                out.nodes += other.tsp.nodes;
+                const double after = route_length(g, other.order, opt.closed_tour);
+                if (after < before - 1e-9 * std::max(1.0, before)) {
+                    opt.log(log_level::info, "TwoStep: swaps that keep the count shorten the route from " +
+                                                 std::to_string(before) + " to " + std::to_string(after) + " m");
+                    route = std::move(other);
+                }
+            }
+        }
+    }
+    set_route(out, g, std::move(route.order));
     // The count bound is level 1's over the free standpoints, plus the fixed ones; the tour
     // bound holds for these standpoints.
-    compose_status(out, {{l1.status, l1.bound + static_cast<double>(g.fixed.size())}, {r.status, r.bound}});
+    compose_status(out, {{l1.status, l1.bound + static_cast<double>(g.fixed.size())}, {route.tsp.status, route.tsp.bound}});
     out.time_s = clock.elapsed_s();
     return out;
 }
