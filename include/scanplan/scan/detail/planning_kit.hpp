@@ -150,6 +150,28 @@ inline exact_route exact_route_over(const geometry::scene_geometry& g, const std
     return out;
 }
 
+/// A route of as many standpoints no longer than `order` (a plan of g, in
+/// route order): the count-keeping swaps from it (shorter_route_by_swaps over
+/// every candidate), then the exact tour over the set they reach. Returns that
+/// route when it is shorter than `order`, else an empty one (also when the
+/// time is up before it starts). `who` names the planner in the log line.
+inline exact_route shorter_route_of_as_many(const geometry::scene_geometry& g, const plan_options& opt,
+                                            const std::vector<int>& order, const std::string& who) {
+    if (order.size() < 2 || opt.lim.time.exhausted()) return {};
+    const network_problem whole = scene_network(g, opt);
+    const double before = route_length(g, order, opt.closed_tour);
+    std::vector<int> swapped = shorter_route_by_swaps(
+        whole, order, opt.closed_tour, [&](int a, int b) { return g.routes(a, b); }, opt.lim);
+    std::sort(swapped.begin(), swapped.end());
+    exact_route other = exact_route_over(g, swapped, opt);
+    if (!other.unreachable.empty()) return {};
+    const double after = route_length(g, other.order, opt.closed_tour);
+    if (!(after < before - 1e-9 * std::max(1.0, before))) return {};
+    opt.log(log_level::info, who + ": swaps that keep the count and the exact tour shorten the route from " +
+                                 std::to_string(before) + " to " + std::to_string(after) + " m");
+    return other;
+}
+
 /// The fewest standpoints, then the exact tour through them: TwoStep's plan
 /// (solve_two_step), and the start of OneStep and LocalSearch when they are
 /// given none. `start` is level 1's MIP start (see solve_two_step). The
@@ -191,23 +213,11 @@ inline plan fewest_then_shortest_tour(const geometry::scene_geometry& g, const p
         return out;
     }
     out.nodes += route.tsp.nodes;
-    if (opt.formulation != plan_formulation::paper && route.order.size() >= 2 && !opt.lim.time.exhausted()) {
-        const network_problem whole = scene_network(g, opt);
-        const double before = route_length(g, route.order, opt.closed_tour);
-        std::vector<int> swapped = shorter_route_by_swaps(
-            whole, route.order, opt.closed_tour, [&](int a, int b) { return g.routes(a, b); }, opt.lim);
-        std::sort(swapped.begin(), swapped.end());
-        if (swapped != l1.chosen) {
-            exact_route other = exact_route_over(g, swapped, opt);
-            if (other.unreachable.empty()) {
-                out.nodes += other.tsp.nodes;
-                const double after = route_length(g, other.order, opt.closed_tour);
-                if (after < before - 1e-9 * std::max(1.0, before)) {
-                    opt.log(log_level::info, "TwoStep: swaps that keep the count shorten the route from " +
-                                                 std::to_string(before) + " to " + std::to_string(after) + " m");
-                    route = std::move(other);
-                }
-            }
+    if (opt.formulation != plan_formulation::paper) {
+        exact_route polished = shorter_route_of_as_many(g, opt, route.order, "TwoStep");
+        if (!polished.order.empty()) {
+            out.nodes += polished.tsp.nodes;
+            route = std::move(polished);
         }
     }
     set_route(out, g, std::move(route.order));
