@@ -31,7 +31,8 @@ inline constexpr const char* solve_usage =
     "  --quiet         no progress log\n"
     "  --no-knapsack-cuts  no lifted knapsack cover cuts (mip_options::knapsack_cuts off)\n"
     "  --no-cmir-cuts      no complemented mixed-integer rounding cuts (mip_options::cmir_cuts off)\n"
-    "  --no-presolve       LPs: solve without the LP presolve (on by default; not used for MIPs)\n";
+    "  --no-presolve       solve without presolve: the LP presolve for LPs, the MIP presolve\n"
+    "                      (mip_options::presolve) for MIPs (both on by default)\n";
 
 /// First lines of the text summary: the model and the status.
 inline void print_header(const std::string& path, const lp::lp_problem& problem, termination t) {
@@ -61,6 +62,7 @@ inline int solve_mip(const lp::lp_problem& problem, const std::string& path, con
     const bool json = a.has("--json");
     if (a.has("--no-knapsack-cuts")) opt.knapsack_cuts = false;
     if (a.has("--no-cmir-cuts")) opt.cmir_cuts = false;
+    if (a.has("--no-presolve")) opt.presolve = false;
     if (!a.has("--quiet"))
         opt.log.sink = [json](std::string_view line) { (json ? std::cerr : std::cout) << line << std::endl; };
     mip::branch_and_cut<> solver(problem, opt);
@@ -78,6 +80,18 @@ inline int solve_mip(const lp::lp_problem& problem, const std::string& path, con
         j["knapsack_covers"] = st.knapsack_covers;
         j["cmir"] = st.cmir;
         if (st.root_solved) j["root_bound"] = st.root_bound;
+        if (st.presolved) {
+            nlohmann::json p;
+            p["rows_removed"] = st.presolve_rows_removed;
+            p["columns_removed"] = st.presolve_columns_removed;
+            p["bounds_tightened"] = st.presolve_bounds_tightened;
+            p["coefficients_tightened"] = st.presolve_coefficients_tightened;
+            p["probing_fixings"] = st.presolve_probing_fixings;
+            p["seconds"] = st.presolve_seconds;
+            j["mip_presolve"] = p;
+        } else {
+            j["mip_presolve"] = nullptr;
+        }
         std::cout << j.dump() << "\n";
     } else {
         print_header(path, problem, t);
@@ -88,6 +102,11 @@ inline int solve_mip(const lp::lp_problem& problem, const std::string& path, con
                     static_cast<long long>(st.nodes), static_cast<long long>(st.lp_iterations),
                     static_cast<long long>(st.cuts), static_cast<long long>(st.gomory),
                     static_cast<long long>(st.knapsack_covers), static_cast<long long>(st.cmir));
+        if (st.presolved)
+            std::printf("presolve    %d rows and %d columns removed, %d bounds and %d coefficients tightened, "
+                        "%d probing fixings (%.3f s)\n",
+                        st.presolve_rows_removed, st.presolve_columns_removed, st.presolve_bounds_tightened,
+                        st.presolve_coefficients_tightened, st.presolve_probing_fixings, st.presolve_seconds);
         std::printf("time        %.3f s\n", st.seconds);
     }
     if (is_limit(t) && has) return exit_stopped;

@@ -19,6 +19,7 @@
 #include "node_domain.hpp"
 #include "options.hpp"
 #include "outcome.hpp"
+#include "presolve.hpp"
 #include "pseudocosts.hpp"
 #include "reduced_cost_fixing.hpp"
 #include "search_log.hpp"
@@ -123,7 +124,12 @@ public:
     termination solve() {
         clock_ = stopwatch{};
         stats_ = {};
-        run();
+        // The presolve works on the model's own columns and rows: separators and heuristics see the
+        // original space, so with any of them the search runs on the original problem.
+        if (opt_.presolve && separation_.empty() && heuristics_.empty())
+            run_presolved();
+        else
+            run();
         stats_.seconds = clock_.elapsed_s();
         log_line(' ', true);
         return status_;
@@ -438,6 +444,90 @@ private:
             status_ = unproven_ ? termination::numerical_error : termination::infeasible;
         else
             status_ = unproven_ ? termination::numerical_error : termination::optimal;
+    }
+
+    /// Presolves, searches the reduced problem with a driver of its own, and maps its incumbent back;
+    /// the incumbent must pass the check against this (the original) problem, or the search is run again
+    /// on the original with the time left. The inner bound is valid here: every reduction keeps the
+    /// integer-feasible points.
+    void run_presolved() {
+        presolve_settings ps;
+        ps.bounds = opt_.presolve_bounds;
+        ps.coefficients = opt_.presolve_coefficients;
+        ps.probing = opt_.presolve_probing;
+        ps.probing_seconds = opt_.presolve_probing_seconds;
+        ps.integrality = opt_.tol.integrality;
+        mip_presolver pre(prob_, is_int_, ps);
+        const presolve_status ps_status = pre.run(opt_.lim.time);
+        const presolve_counts& pc = pre.counts();
+        stats_.presolved = true;
+        stats_.presolve_rows_removed = pc.rows_removed;
+        stats_.presolve_columns_removed = pc.columns_removed;
+        stats_.presolve_bounds_tightened = pc.bounds_tightened;
+        stats_.presolve_coefficients_tightened = pc.coefficients_tightened;
+        stats_.presolve_probing_fixings = pc.probing_fixings;
+        stats_.presolve_seconds = pc.seconds;
+        if (opt_.log.enabled(log_level::info)) {
+            char buf[320];
+            std::snprintf(buf, sizeof buf,
+                          "presolve: %d rows, %d columns -> %d rows, %d columns; %d bounds and %d coefficients "
+                          "tightened, %d probing fixings; %.2fs%s",
+                          prob_.num_rows(), n_, ps_status == presolve_status::infeasible ? 0 : pre.reduced().num_rows(),
+                          ps_status == presolve_status::infeasible ? 0 : pre.reduced().num_cols(), pc.bounds_tightened,
+                          pc.coefficients_tightened, pc.probing_fixings, pc.seconds,
+                          ps_status == presolve_status::infeasible ? " (infeasible)" : "");
+            opt_.log(log_level::info, buf);
+        }
+        if (ps_status == presolve_status::infeasible) {
+            if (has_solution()) return fall_back("presolve found infeasible a problem with a feasible start");
+            status_ = termination::infeasible;
+            best_bound_ = lp::inf;
+            return;
+        }
+        const lp::lp_problem& red = pre.reduced();
+        if (red.num_cols() == 0) { // every column fixed
+            const std::vector<double> x = pre.postsolve({});
+            if (!feasible(x)) return fall_back("the presolved point fails the original problem");
+            best_bound_ = objective_at(prob_, x);
+            try_incumbent(x, "presolve");
+            status_ = termination::optimal;
+            best_bound_ = incumbent_value_;
+            return;
+        }
+        mip_options io = opt_;
+        io.presolve = false;
+        branch_and_cut<Lp> inner(red, io);
+        if (has_solution()) inner.add_start(pre.reduce(incumbent_));
+        const termination t = inner.solve();
+        {
+            mip_statistics st = inner.statistics();
+            st.presolved = true;
+            st.presolve_rows_removed = stats_.presolve_rows_removed;
+            st.presolve_columns_removed = stats_.presolve_columns_removed;
+            st.presolve_bounds_tightened = stats_.presolve_bounds_tightened;
+            st.presolve_coefficients_tightened = stats_.presolve_coefficients_tightened;
+            st.presolve_probing_fixings = stats_.presolve_probing_fixings;
+            st.presolve_seconds = stats_.presolve_seconds;
+            st.incumbents += stats_.incumbents;
+            stats_ = st;
+        }
+        best_bound_ = t == termination::infeasible ? lp::inf : inner.bound(); // inner works on prob_'s minimization
+        if (inner.has_solution()) {
+            const std::vector<double> x = pre.postsolve(inner.solution());
+            if (!feasible(x)) return fall_back("the presolved search's solution fails the original problem");
+            try_incumbent(x, "presolved search");
+        }
+        if (t == termination::infeasible && has_solution())
+            return fall_back("the presolved problem is infeasible, yet a start is feasible");
+        status_ = t;
+        if (has_solution()) best_bound_ = std::min(best_bound_, incumbent_value_);
+        if (t == termination::optimal && !has_solution()) return fall_back("the presolved search is optimal without a solution");
+    }
+
+    void fall_back(const char* why) {
+        if (opt_.log.enabled(log_level::info)) opt_.log(log_level::info, std::string("presolve: ") + why + "; solving the original problem");
+        stats_.presolved = false;
+        run();
     }
 
     mip_options opt_;

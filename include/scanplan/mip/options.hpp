@@ -38,6 +38,12 @@ struct mip_options {
     int strong_candidates = 8;       ///< unreliable candidates evaluated by strong branching
     int strong_iterations = 60;      ///< dual simplex iterations per strong-branching child
 
+    bool presolve = true;              ///< MIP presolve (mip/presolve.hpp) before the search; skipped with separators or heuristics
+    bool presolve_bounds = true;       ///< ... bound propagation, fixed columns, singleton and redundant rows
+    bool presolve_coefficients = true; ///< ... coefficient tightening on integer columns
+    bool presolve_probing = true;      ///< ... probing on binaries
+    double presolve_probing_seconds = 5.0; ///< at most this long probing
+
     bool reduced_cost_fixing = true; ///< tighten bounds by reduced costs against the incumbent
     bool rounding_heuristic = true;  ///< lock-based simple rounding at every node
     int dive_every = 25;             ///< run the diving heuristic every this many nodes (0: never)
@@ -57,6 +63,13 @@ struct mip_statistics {
     std::int64_t strong_branchings = 0;
     std::int64_t incumbents = 0;
     std::int64_t reduced_cost_fixings = 0;
+    bool presolved = false;             ///< the search ran on the presolved problem (the counts below are set)
+    int presolve_rows_removed = 0;
+    int presolve_columns_removed = 0;
+    int presolve_bounds_tightened = 0;
+    int presolve_coefficients_tightened = 0;
+    int presolve_probing_fixings = 0;
+    double presolve_seconds = 0.0;
     bool root_solved = false;       ///< the root LP was solved (root_bound and root_seconds are set)
     double root_bound = 0.0;        ///< LP bound after the root cut loop, in the problem's own sense
     double root_seconds = 0.0;
