@@ -168,6 +168,8 @@ std::string describe(const lp::lp_problem& p) {
 
 } // namespace
 
+TEST_SUITE("mip.presolve") {
+
 TEST_CASE("mip presolve keeps exactly the integer points of random pure-integer MIPs, per reduction and together") {
     for (const variant& v : variants) {
         const std::string name = v.name;
@@ -387,3 +389,5 @@ TEST_CASE("mip presolve finds a small infeasible MIP infeasible, and can be turn
     CHECK(off.solve() == termination::infeasible);
     CHECK_FALSE(off.statistics().presolved);
 }
+
+} // TEST_SUITE

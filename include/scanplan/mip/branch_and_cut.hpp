@@ -124,6 +124,7 @@ public:
     termination solve() {
         clock_ = stopwatch{};
         stats_ = {};
+        inner_logged_ = false;
         // The presolve works on the model's own columns and rows: separators and heuristics see the
         // original space, so with any of them the search runs on the original problem.
         if (opt_.presolve && separation_.empty() && heuristics_.empty())
@@ -220,6 +221,7 @@ private:
     }
 
     void log_line(char mark, bool final_line) {
+        if (inner_logged_) return;
         search_progress p;
         p.nodes = stats_.nodes;
         p.open = queue_.size();
@@ -499,6 +501,14 @@ private:
         branch_and_cut<Lp> inner(red, io);
         if (has_solution()) inner.add_start(pre.reduce(incumbent_));
         const termination t = inner.solve();
+        inner_logged_ = true; // the inner driver wrote the search's log, in the same objective
+        const std::int64_t starts = stats_.incumbents;
+        best_bound_ = t == termination::infeasible ? lp::inf : inner.bound(); // inner works on prob_'s minimization
+        if (inner.has_solution()) {
+            const std::vector<double> x = pre.postsolve(inner.solution());
+            if (!feasible(x)) return fall_back("the presolved search's solution fails the original problem");
+            try_incumbent(x, "presolved search");
+        }
         {
             mip_statistics st = inner.statistics();
             st.presolved = true;
@@ -508,14 +518,8 @@ private:
             st.presolve_coefficients_tightened = stats_.presolve_coefficients_tightened;
             st.presolve_probing_fixings = stats_.presolve_probing_fixings;
             st.presolve_seconds = stats_.presolve_seconds;
-            st.incumbents += stats_.incumbents;
+            st.incumbents += starts;
             stats_ = st;
-        }
-        best_bound_ = t == termination::infeasible ? lp::inf : inner.bound(); // inner works on prob_'s minimization
-        if (inner.has_solution()) {
-            const std::vector<double> x = pre.postsolve(inner.solution());
-            if (!feasible(x)) return fall_back("the presolved search's solution fails the original problem");
-            try_incumbent(x, "presolved search");
         }
         if (t == termination::infeasible && has_solution())
             return fall_back("the presolved problem is infeasible, yet a start is feasible");
@@ -527,6 +531,7 @@ private:
     void fall_back(const char* why) {
         if (opt_.log.enabled(log_level::info)) opt_.log(log_level::info, std::string("presolve: ") + why + "; solving the original problem");
         stats_.presolved = false;
+        inner_logged_ = false;
         run();
     }
 
@@ -559,6 +564,7 @@ private:
     const char* last_source_ = "";
     bool unproven_ = false;
     bool lp_unbounded_ = false;
+    bool inner_logged_ = false; ///< the presolved search's driver wrote the log: this one stays quiet
 
     stopwatch clock_{};
     termination status_ = termination::not_solved;

@@ -42,7 +42,7 @@ struct mip_options {
     bool presolve_bounds = true;       ///< ... bound propagation, fixed columns, singleton and redundant rows
     bool presolve_coefficients = true; ///< ... coefficient tightening on integer columns
     bool presolve_probing = true;      ///< ... probing on binaries
-    double presolve_probing_seconds = 5.0; ///< at most this long probing
+    double presolve_probing_seconds = 2.0; ///< at most this long probing (and about 100 passes over the matrix)
 
     bool reduced_cost_fixing = true; ///< tighten bounds by reduced costs against the incumbent
     bool rounding_heuristic = true;  ///< lock-based simple rounding at every node

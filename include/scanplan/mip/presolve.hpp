@@ -22,7 +22,7 @@ struct presolve_settings {
     bool coefficients = true; ///< coefficient tightening of one-sided rows on integer columns
     bool probing = true;      ///< fix each binary to 0 and 1 and propagate: fix the other side when one is infeasible
     int max_passes = 20;
-    double probing_seconds = 5.0;  ///< at most this long probing (also capped by the budget)
+    double probing_seconds = 2.0;  ///< at most this long probing (also capped by the budget and a work limit)
     double feasibility = 1e-9;     ///< slack of the redundancy tests (relative to 1 + |row bound|)
     double infeasibility = 1e-6;   ///< violation that proves infeasibility (relative to 1 + |bound|)
     double integrality = 1e-6;     ///< an implied integer bound within this of an integer is rounded to it
@@ -433,7 +433,7 @@ private:
     };
 
     /// Propagates from the given changed columns on the current bounds; false when infeasible.
-    bool probe_propagate(std::vector<int> changed, std::int64_t work_limit) {
+    bool probe_propagate(std::vector<int> changed, std::int64_t work_limit, std::int64_t& total_work) {
         std::vector<int> q;
         for (int j : changed)
             for (int i : col_rows_[j]) push_probe(i, q);
@@ -450,6 +450,7 @@ private:
                 ok = false;
         }
         for (int i : q) dirty_[i] = 0;
+        total_work += work;
         return ok;
     }
     void push_probe(int i, std::vector<int>& q) {
@@ -472,6 +473,10 @@ private:
         std::int64_t nnz = 0;
         for (const auto& r : rows_) nnz += static_cast<std::int64_t>(r.size());
         const std::int64_t per_probe = std::max<std::int64_t>(1000, nnz / 10);
+        // All of probing gets about a hundred passes over the matrix: on long set-partitioning rows each
+        // probe touches most of it.
+        const std::int64_t total_limit = std::max<std::int64_t>(1000000, 100 * nnz);
+        std::int64_t total = 0;
         std::vector<int> cand;
         for (int j = 0; j < n_; ++j)
             if (col_alive_[j] && is_int_[j] && lo_[j] == 0.0 && up_[j] == 1.0 && !col_rows_[j].empty()) cand.push_back(j);
@@ -479,7 +484,7 @@ private:
         std::stable_sort(cand.begin(), cand.end(), [&](int a, int b) { return col_rows_[a].size() > col_rows_[b].size(); });
         pos_.assign(n_, -1);
         for (std::size_t c = 0; c < cand.size(); ++c) {
-            if ((c & 15) == 0 && cap.exhausted()) break;
+            if (total > total_limit || ((c & 15) == 0 && cap.exhausted())) break;
             const int j = cand[c];
             if (!col_alive_[j] || lo_[j] != 0.0 || up_[j] != 1.0) continue;
             bool feasible[2];
@@ -489,7 +494,7 @@ private:
                 const std::size_t mark = trail_.size();
                 record(j);
                 lo_[j] = up_[j] = v;
-                feasible[v] = probe_propagate({j}, per_probe);
+                feasible[v] = probe_propagate({j}, per_probe, total);
                 // what this side implied: the changed bounds
                 side[v].clear();
                 if (feasible[v])
