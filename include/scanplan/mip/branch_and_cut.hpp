@@ -266,11 +266,17 @@ private:
             for (auto& h : heuristics_) h(ctx, proposals);
             for (auto& p : proposals) try_incumbent(std::move(p), "user heuristic");
         }
-        if (opt_.dive_every <= 0 || (nd.depth != 0 && stats_.nodes % opt_.dive_every != 0)) return false;
+        const int every = !has_solution() && opt_.dive_every_before_incumbent > 0
+                              ? std::min(opt_.dive_every, opt_.dive_every_before_incumbent)
+                              : opt_.dive_every;
+        if (opt_.dive_every <= 0 || (nd.depth != 0 && stats_.nodes % every != 0)) return false;
+        // The rules take turns: nearest rounding, then rounding up (which suits partitioning rows).
+        const dive_rule rule = (dives_++ % 2 == 0) ? dive_rule::fractional : dive_rule::up;
         fractional_dive(*lp_, domain_, x_, is_int_, opt_.tol.integrality, opt_.dive_depth, cutoff(), lp_solver(),
                         [this](const std::vector<double>& x) {
                             if (separation_.check(x)) try_incumbent(x, "diving");
-                        });
+                        },
+                        rule);
         return true;
     }
 
@@ -405,6 +411,7 @@ private:
         cut_loop_.restart();
         queue_.clear();
         selections_ = 0;
+        dives_ = 0;
         unproven_ = false;
         lp_unbounded_ = false;
         if (domain_.empty()) {
@@ -554,6 +561,7 @@ private:
 
     detail::node_queue<node> queue_;
     std::int64_t selections_ = 0;
+    std::int64_t dives_ = 0;
     node plunge_;
     bool has_plunge_ = false;
 

@@ -63,23 +63,33 @@ inline std::optional<std::vector<double>> lock_rounding(std::vector<double> x, c
     return x;
 }
 
-/// Fractional diving from LP point x: fix the least fractional integer column
-/// to its nearest integer and resolve, up to `max_depth` times, until the
-/// point is integral (then `on_integral(point)`), infeasible, or no better
-/// than `cutoff`. Restores the LP's bounds and basis.
+/// How a dive picks the next column to fix.
+enum class dive_rule {
+    fractional, ///< the least fractional integer column, to its nearest integer
+    up,         ///< the fractional column with the largest fractional part, rounded up (set partitioning: a 1)
+};
+
+/// Diving from LP point x: fix one fractional integer column (by `rule`) and
+/// resolve, up to `max_depth` times, until the point is integral (then
+/// `on_integral(point)`), or the LP is infeasible or no better than `cutoff`
+/// after the column's other rounding was tried as well (one backtrack per step).
+/// Restores the LP's bounds and basis.
 template <class Lp, class SolveLp, class OnIntegral>
 void fractional_dive(Lp& lp, node_domain& dom, std::vector<double> x, const std::vector<char>& is_int,
-                     double integrality_tol, int max_depth, double cutoff, SolveLp&& solve_lp, OnIntegral&& on_integral) {
+                     double integrality_tol, int max_depth, double cutoff, SolveLp&& solve_lp, OnIntegral&& on_integral,
+                     dive_rule rule = dive_rule::fractional) {
     const lp::basis saved = lp.get_basis();
     const std::vector<double> lo0 = dom.lower(), up0 = dom.upper();
+    const std::int64_t cap = std::max<std::int64_t>(1000, 5 * lp.num_rows());
     for (int step = 0; step < max_depth; ++step) {
         int best = -1;
-        double best_frac = 1.0;
+        double best_score = -1.0;
         for (int j = 0; j < dom.num_cols(); ++j) {
             if (!is_int[j] || std::abs(x[j] - std::round(x[j])) <= integrality_tol) continue;
-            const double f = std::abs(x[j] - std::round(x[j]));
-            if (f < best_frac) {
-                best_frac = f;
+            const double f = x[j] - std::floor(x[j]);
+            const double score = rule == dive_rule::up ? f : 1.0 - std::min(f, 1.0 - f);
+            if (score > best_score) {
+                best_score = score;
                 best = j;
             }
         }
@@ -87,10 +97,17 @@ void fractional_dive(Lp& lp, node_domain& dom, std::vector<double> x, const std:
             on_integral(x);
             break;
         }
-        const double v = std::round(x[best]);
-        dom.set(lp, best, std::max(dom.lo(best), v), std::min(dom.up(best), v));
-        const termination t = solve_lp(std::max<std::int64_t>(1000, 5 * lp.num_rows()));
-        if (t != termination::optimal || lp.objective() >= cutoff) break;
+        const double first = rule == dive_rule::up ? std::ceil(x[best]) : std::round(x[best]);
+        const double second = first > x[best] ? std::floor(x[best]) : std::ceil(x[best]);
+        const double lo = dom.lo(best), up = dom.up(best);
+        dom.set(lp, best, std::max(lo, first), std::min(up, first));
+        termination t = solve_lp(cap);
+        if (t != termination::optimal || lp.objective() >= cutoff) {
+            if (is_limit(t)) break;
+            dom.set(lp, best, std::max(lo, second), std::min(up, second)); // backtrack: the other side
+            t = solve_lp(cap);
+            if (t != termination::optimal || lp.objective() >= cutoff) break;
+        }
         x = lp.primal();
     }
     for (int j = 0; j < dom.num_cols(); ++j) dom.set(lp, j, lo0[j], up0[j]);

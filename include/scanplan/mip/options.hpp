@@ -47,6 +47,7 @@ struct mip_options {
     bool reduced_cost_fixing = true; ///< tighten bounds by reduced costs against the incumbent
     bool rounding_heuristic = true;  ///< lock-based simple rounding at every node
     int dive_every = 25;             ///< run the diving heuristic every this many nodes (0: never)
+    int dive_every_before_incumbent = 10; ///< ... this many while there is no incumbent (0: as dive_every)
     int dive_depth = 200;            ///< at most this many fixings per dive
 };
 
