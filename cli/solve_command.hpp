@@ -79,6 +79,7 @@ inline int solve_mip(const lp::lp_problem& problem, const std::string& path, con
         j["gomory"] = st.gomory;
         j["knapsack_covers"] = st.knapsack_covers;
         j["cmir"] = st.cmir;
+        j["cliques"] = st.cliques;
         if (st.root_solved) j["root_bound"] = st.root_bound;
         if (st.presolved) {
             nlohmann::json p;
@@ -98,10 +99,12 @@ inline int solve_mip(const lp::lp_problem& problem, const std::string& path, con
         if (has) std::printf("objective   %.12g\n", solver.objective());
         std::printf("bound       %.12g\n", solver.bound());
         if (has) std::printf("gap         %.6f%%\n", 100.0 * solver.gap());
-        std::printf("nodes       %lld, LP iterations %lld, cuts %lld (Gomory %lld, knapsack covers %lld, c-MIR %lld)\n",
+        std::printf("nodes       %lld, LP iterations %lld, cuts %lld (Gomory %lld, knapsack covers %lld, c-MIR %lld, "
+                    "cliques %lld)\n",
                     static_cast<long long>(st.nodes), static_cast<long long>(st.lp_iterations),
                     static_cast<long long>(st.cuts), static_cast<long long>(st.gomory),
-                    static_cast<long long>(st.knapsack_covers), static_cast<long long>(st.cmir));
+                    static_cast<long long>(st.knapsack_covers), static_cast<long long>(st.cmir),
+                    static_cast<long long>(st.cliques));
         if (st.presolved)
             std::printf("presolve    %d rows and %d columns removed, %d bounds and %d coefficients tightened, "
                         "%d probing fixings (%.3f s)\n",

@@ -10,6 +10,7 @@
 #include "branching.hpp"
 #include "cut_loop.hpp"
 #include "cut_pool.hpp"
+#include "detail/clique.hpp"
 #include "detail/cmir.hpp"
 #include "detail/gomory.hpp"
 #include "detail/knapsack_cover.hpp"
@@ -88,6 +89,7 @@ public:
             const auto [lo, up] = rounded_bounds(prob_, is_int_, opt_.tol.integrality);
             knapsacks_ = detail::knapsack_cover_separator(prob_, lo, up, is_int_);
             cmir_ = detail::cmir_separator(prob_, lo, up, is_int_);
+            if (opt_.clique_cuts) cliques_ = detail::clique_separator(prob_, lo, up, is_int_);
         }
         locks_ = compute_locks(prob_);
         integral_objective_ = has_integral_objective(prob_, is_int_);
@@ -557,6 +559,7 @@ private:
     cut_pool pool_;
     detail::knapsack_cover_separator knapsacks_;
     detail::cmir_separator cmir_;
+    detail::clique_separator cliques_;
     pseudocost_table pseudocosts_;
 
     detail::node_queue<node> queue_;
@@ -578,7 +581,7 @@ private:
     termination status_ = termination::not_solved;
     mip_statistics stats_{};
     search_log log_;
-    cut_loop<Lp> cut_loop_{opt_, is_int_, pool_, separation_, knapsacks_, cmir_, stats_}; ///< after the members it references
+    cut_loop<Lp> cut_loop_{opt_, is_int_, pool_, separation_, knapsacks_, cmir_, cliques_, stats_}; ///< after the members it references
 };
 
 } // namespace scanplan::mip

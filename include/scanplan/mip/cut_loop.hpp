@@ -7,6 +7,7 @@
 #include "../core/status.hpp"
 #include "cut_admission.hpp"
 #include "cut_pool.hpp"
+#include "detail/clique.hpp"
 #include "detail/cmir.hpp"
 #include "detail/gomory.hpp"
 #include "detail/knapsack_cover.hpp"
@@ -33,8 +34,9 @@ class cut_loop {
 public:
     cut_loop(const mip_options& opt, const std::vector<char>& is_int, cut_pool& pool, separation& sep,
              const detail::knapsack_cover_separator& knapsacks, const detail::cmir_separator& cmir,
-             mip_statistics& stats)
-        : opt_(opt), is_int_(is_int), pool_(pool), sep_(sep), knapsacks_(knapsacks), cmir_(cmir), stats_(stats) {}
+             const detail::clique_separator& cliques, mip_statistics& stats)
+        : opt_(opt), is_int_(is_int), pool_(pool), sep_(sep), knapsacks_(knapsacks), cmir_(cmir), cliques_(cliques),
+          stats_(stats) {}
 
     /// Solves the LP at the current bounds with separation rounds (opt.root_cut_rounds at depth 0,
     /// opt.node_cut_rounds elsewhere, fewer on tailing off). Stops early once the LP reaches
@@ -72,6 +74,8 @@ public:
                 added += admit(lp, sink, pt.x, false);
                 if (depth == 0 && opt_.gomory_cuts && added == 0) added += gomory_round(lp, pt.x);
                 // Cuts below the root stay in the LP (only the root drops slack rows): a budget keeps it small.
+                if (opt_.clique_cuts && (depth == 0 || stats_.clique_tree < opt_.clique_tree_cuts))
+                    added += clique_round(lp, pt.x, depth); // reads x only
                 if (opt_.knapsack_cuts && (depth == 0 || stats_.knapsack_tree < opt_.knapsack_tree_cuts))
                     added += knapsack_round(lp, pt.x, depth); // reads x only, not the tableau
                 if (opt_.cmir_cuts &&
@@ -143,6 +147,16 @@ private:
         if (depth > 0) stats_.knapsack_tree += stats_.cuts - before;
         return added;
     }
+    int clique_round(Lp& lp, const std::vector<double>& x, int depth) {
+        if (cliques_.empty()) return 0;
+        cut_sink sink;
+        for (auto& c : cliques_.separate(x, opt_.clique_per_round)) sink.add(std::move(c));
+        const std::int64_t before = stats_.cuts;
+        const int added = admit(lp, sink, x, false);
+        stats_.cliques += stats_.cuts - before;
+        if (depth > 0) stats_.clique_tree += stats_.cuts - before;
+        return added;
+    }
     int cmir_round(Lp& lp, const std::vector<double>& x, int depth) {
         cut_sink sink;
         for (auto& c : cmir_.separate(x, opt_.cmir_per_round)) sink.add(std::move(c));
@@ -162,6 +176,7 @@ private:
     separation& sep_;
     const detail::knapsack_cover_separator& knapsacks_;
     const detail::cmir_separator& cmir_;
+    const detail::clique_separator& cliques_;
     mip_statistics& stats_;
     bool empty_infeasible_ = false;
     int cmir_misses_ = 0; ///< c-MIR rounds below the root in a row that added no cut

@@ -28,6 +28,9 @@ struct mip_options {
     bool knapsack_cuts = true;       ///< lifted knapsack cover cuts from the model's rows
     int knapsack_per_round = 100;    ///< at most this many knapsack cover cuts per round
     int knapsack_tree_cuts = 200;    ///< below the root, knapsack rounds stop once this many were added there (0: root only)
+    bool clique_cuts = true;         ///< clique cuts from the conflict graph of the binaries (rows' pairwise conflicts)
+    int clique_per_round = 100;      ///< at most this many clique cuts per round
+    int clique_tree_cuts = 200;      ///< below the root, clique rounds stop once this many were added there (0: root only)
     bool cmir_cuts = true;           ///< complemented mixed-integer rounding cuts from aggregated model rows
     int cmir_per_round = 50;         ///< at most this many c-MIR cuts per round
     int cmir_tree_cuts = 20;         ///< below the root, c-MIR rounds stop once this many were added there (0: root only)
@@ -59,6 +62,8 @@ struct mip_statistics {
     std::int64_t gomory = 0;          ///< of `cuts`: Gomory mixed-integer cuts
     std::int64_t knapsack_covers = 0; ///< of `cuts`: lifted knapsack cover cuts
     std::int64_t knapsack_tree = 0;   ///< of `knapsack_covers`: added below the root
+    std::int64_t cliques = 0;         ///< of `cuts`: clique cuts
+    std::int64_t clique_tree = 0;     ///< of `cliques`: added below the root
     std::int64_t cmir = 0;            ///< of `cuts`: complemented mixed-integer rounding cuts
     std::int64_t cmir_tree = 0;       ///< of `cmir`: added below the root
     std::int64_t strong_branchings = 0;

@@ -1,0 +1,187 @@
+// Tests of mip/detail/clique.hpp: every row clique holds at every integer point of random binary problems
+// (enumerated), separation finds the triangle cut, and branch-and-cut with clique cuts matches brute force.
+#include <doctest/doctest.h>
+
+#include <scanplan/mip/branch_and_cut.hpp>
+#include <scanplan/mip/detail/clique.hpp>
+#include <scanplan/mip/solution_check.hpp>
+
+#include <cmath>
+#include <functional>
+#include <random>
+#include <vector>
+
+using namespace scanplan;
+
+namespace {
+
+std::vector<char> integer_mask(const lp::lp_problem& p) {
+    std::vector<char> is_int(p.num_cols());
+    for (int j = 0; j < p.num_cols(); ++j) is_int[j] = p.col_kind[j] == lp::var_kind::integer;
+    return is_int;
+}
+
+/// Random rows over binaries (and one bounded integer or continuous column now and then), with
+/// coefficients of both signs, so that the rows imply conflicts between literals and their complements.
+lp::lp_problem random_binary_problem(std::mt19937& rng) {
+    auto uni = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
+    lp::lp_problem p;
+    const int nb = uni(2, 7), m = uni(1, 5);
+    for (int j = 0; j < nb; ++j) p.add_column(uni(-5, 5), 0, 1, {}, {}, "b" + std::to_string(j), lp::var_kind::integer);
+    const int extra = uni(0, 2); // 0: none, 1: general integer in [0, 2], 2: continuous in [0, 1.5]
+    if (extra == 1) p.add_column(uni(-3, 3), 0, 2, {}, {}, "g", lp::var_kind::integer);
+    if (extra == 2) p.add_column(uni(-3, 3), 0, 1.5, {}, {}, "c");
+    const int n = p.num_cols();
+    for (int i = 0; i < m; ++i) {
+        std::vector<int> cols;
+        std::vector<double> vals;
+        for (int j = 0; j < n; ++j)
+            if (uni(0, 2) != 0) {
+                cols.push_back(j);
+                vals.push_back(uni(1, 6) * (uni(0, 3) == 0 ? -1.0 : 1.0));
+            }
+        if (cols.empty()) continue;
+        double pos = 0;
+        for (double v : vals) pos += std::max(v, 0.0);
+        const double b = uni(0, static_cast<int>(pos));
+        const int kind = uni(0, 3);
+        if (kind <= 1)
+            p.add_row(-lp::inf, b, cols, vals);
+        else if (kind == 2)
+            p.add_row(b, lp::inf, cols, vals);
+        else
+            p.add_row(b, b + uni(0, 2), cols, vals);
+    }
+    return p;
+}
+
+/// Every integer point of p within its bounds (continuous columns on a grid of 0.5) that satisfies the rows.
+std::vector<std::vector<double>> feasible_points(const lp::lp_problem& p) {
+    const int n = p.num_cols();
+    std::vector<std::vector<double>> out;
+    std::vector<double> x(n);
+    const auto is_int = integer_mask(p);
+    std::function<void(int)> rec = [&](int j) {
+        if (j == n) {
+            if (mip::satisfies_problem(p, is_int, x, 1e-9, 1e-9)) out.push_back(x);
+            return;
+        }
+        for (double v = p.col_lower[j]; v <= p.col_upper[j] + 1e-12; v += is_int[j] ? 1.0 : 0.5) {
+            x[j] = v;
+            rec(j + 1);
+        }
+    };
+    rec(0);
+    return out;
+}
+
+double literal_value(int lit, const std::vector<double>& x) { return (lit & 1) ? 1.0 - x[lit >> 1] : x[lit >> 1]; }
+
+} // namespace
+
+TEST_SUITE("mip.clique") {
+
+TEST_CASE("every row clique holds at every feasible point of random binary problems") {
+    std::mt19937 rng(2024);
+    int cliques = 0, with_complement = 0, problems_with_points = 0;
+    for (int trial = 0; trial < 1500; ++trial) {
+        const lp::lp_problem p = random_binary_problem(rng);
+        CAPTURE(trial);
+        const auto is_int = integer_mask(p);
+        const mip::detail::clique_separator sep(p, p.col_lower, p.col_upper, is_int);
+        const auto points = feasible_points(p);
+        if (!points.empty()) ++problems_with_points;
+        for (const auto& c : sep.cliques()) {
+            ++cliques;
+            bool comp = false;
+            for (int lit : c) comp = comp || (lit & 1);
+            if (comp) ++with_complement;
+            for (const auto& x : points) {
+                double s = 0;
+                for (int lit : c) s += literal_value(lit, x);
+                REQUIRE(s <= 1.0 + 1e-9);
+            }
+        }
+        // Every cut the separator returns at a random fractional point is valid too.
+        std::vector<double> y(p.num_cols());
+        for (int j = 0; j < p.num_cols(); ++j) y[j] = std::uniform_real_distribution<double>(0, p.col_upper[j])(rng);
+        for (const auto& cut : sep.separate(y, 50))
+            for (const auto& x : points) REQUIRE(cut.activity(x) <= cut.upper + 1e-9);
+    }
+    MESSAGE(cliques << " row cliques (" << with_complement << " with complemented literals) on " << problems_with_points
+                    << " problems with feasible points");
+    CHECK(cliques > 500);
+    CHECK(with_complement > 100);
+    CHECK(problems_with_points > 500);
+}
+
+TEST_CASE("clique separation joins three pairwise conflicts into one cut") {
+    // x + y <= 1, y + z <= 1, x + z <= 1 hold at (1/2, 1/2, 1/2); x + y + z <= 1 cuts it off.
+    lp::lp_problem p;
+    for (const char* name : {"x", "y", "z"}) p.add_column(-1, 0, 1, {}, {}, name, lp::var_kind::integer);
+    const double ones[] = {1, 1};
+    const int xy[] = {0, 1}, yz[] = {1, 2}, xz[] = {0, 2};
+    p.add_row(-lp::inf, 1, xy, ones);
+    p.add_row(-lp::inf, 1, yz, ones);
+    p.add_row(-lp::inf, 1, xz, ones);
+    const auto is_int = integer_mask(p);
+    const mip::detail::clique_separator sep(p, p.col_lower, p.col_upper, is_int);
+    CHECK(sep.cliques().size() == 3);
+    const std::vector<double> half{0.5, 0.5, 0.5};
+    const auto cuts = sep.separate(half, 10);
+    REQUIRE(cuts.size() == 1);
+    CHECK(cuts[0].index == std::vector<int>{0, 1, 2});
+    CHECK(cuts[0].upper == doctest::Approx(1));
+    CHECK(cuts[0].violation(half) == doctest::Approx(0.5));
+    // The root bound of min -(x + y + z) is -1 with the cut (the LP alone: -1.5).
+    mip::mip_options o;
+    o.presolve = false;
+    mip::branch_and_cut<> bc(p, o);
+    REQUIRE(bc.solve() == termination::optimal);
+    CHECK(bc.objective() == doctest::Approx(-1));
+    CHECK(bc.statistics().root_bound == doctest::Approx(-1));
+    CHECK(bc.statistics().cliques >= 1);
+}
+
+TEST_CASE("a complemented literal: x <= y is the clique {x, 1 - y}") {
+    lp::lp_problem p;
+    p.add_column(0, 0, 1, {}, {}, "x", lp::var_kind::integer);
+    p.add_column(0, 0, 1, {}, {}, "y", lp::var_kind::integer);
+    const int c[] = {0, 1};
+    const double v[] = {1, -1};
+    p.add_row(-lp::inf, 0, c, v);
+    const mip::detail::clique_separator sep(p, p.col_lower, p.col_upper, integer_mask(p));
+    REQUIRE(sep.cliques().size() == 1);
+    CHECK(sep.cliques()[0] == std::vector<int>{0, 3}); // x (2*0) and 1 - y (2*1 + 1)
+}
+
+TEST_CASE("branch-and-cut with clique cuts matches brute force on random binary problems") {
+    std::mt19937 rng(77);
+    std::int64_t cuts = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        const lp::lp_problem p = random_binary_problem(rng);
+        CAPTURE(trial);
+        bool continuous = false;
+        for (auto k : p.col_kind) continuous = continuous || k == lp::var_kind::continuous;
+        if (continuous) continue; // the enumeration below is exact for integer columns only
+        const auto points = feasible_points(p);
+        double best = lp::inf;
+        for (const auto& x : points) best = std::min(best, mip::objective_at(p, x));
+        mip::mip_options o;
+        o.presolve = trial % 2 == 0;
+        mip::branch_and_cut<> bc(p, o);
+        const termination t = bc.solve();
+        cuts += bc.statistics().cliques;
+        if (points.empty()) {
+            CHECK(t == termination::infeasible);
+            continue;
+        }
+        REQUIRE(t == termination::optimal);
+        CHECK(bc.objective() == doctest::Approx(best));
+        CHECK(bc.bound() == doctest::Approx(best));
+    }
+    MESSAGE(cuts << " clique cuts");
+    CHECK(cuts > 20);
+}
+
+} // TEST_SUITE
