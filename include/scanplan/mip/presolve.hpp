@@ -95,6 +95,7 @@ private:
     struct activity {
         double min = 0, max = 0; // finite parts
         int min_inf = 0, max_inf = 0;
+        double abs_sum = 0; // sum of the finite |a_k bound_k| terms: the scale of the sums' round-off
     };
 
     // ------------------------------------------------------------------ setup
@@ -148,6 +149,8 @@ private:
                 if (u < lp::inf) a.min += e.val * u; else ++a.min_inf;
                 if (l > -lp::inf) a.max += e.val * l; else ++a.max_inf;
             }
+            if (l > -lp::inf) a.abs_sum += std::abs(e.val * l);
+            if (u < lp::inf) a.abs_sum += std::abs(e.val * u);
         }
         return a;
     }
@@ -156,14 +159,15 @@ private:
 
     /// Sets a new lower (is_lower) or upper bound v on column j if it is tighter; integers are rounded.
     /// Returns false when the column's domain becomes empty (infeasible). `changed` is set on a change.
-    bool tighten(int j, bool is_lower, double v, bool& changed) {
+    /// `err` bounds the round-off in v (activities of large terms that cancel): the bound is relaxed by it.
+    bool tighten(int j, bool is_lower, double v, bool& changed, double err = 0.0) {
         changed = false;
         if (!std::isfinite(v) || std::abs(v) > set_.max_bound) return true;
         if (is_int_[j]) {
-            v = is_lower ? std::ceil(v - set_.integrality) : std::floor(v + set_.integrality);
+            v = is_lower ? std::ceil(v - set_.integrality - err) : std::floor(v + set_.integrality + err);
         } else {
             // Relaxed a little against round-off, and only taken when it is worth it.
-            const double slack = 1e-8 * (1.0 + std::abs(v));
+            const double slack = 1e-8 * (1.0 + std::abs(v)) + err;
             v = is_lower ? v - slack : v + slack;
             const double old = is_lower ? lo_[j] : up_[j];
             const double need = 1e-3 * std::max(1.0, std::abs(old) < lp::inf ? std::abs(old) : 1.0);
@@ -223,8 +227,9 @@ private:
                 else ok = false;
                 if (ok) {
                     const double v = (ru - rest) / e.val;
+                    const double err = 1e-12 * (std::abs(ru) + a.abs_sum) / std::abs(e.val);
                     bool ch = false;
-                    if (!tighten(j, e.val < 0, v, ch)) return false;
+                    if (!tighten(j, e.val < 0, v, ch, err)) return false;
                     if (ch) on_change(j);
                 }
             }
@@ -236,8 +241,9 @@ private:
                 else ok = false;
                 if (ok) {
                     const double v = (rl - rest) / e.val;
+                    const double err = 1e-12 * (std::abs(rl) + a.abs_sum) / std::abs(e.val);
                     bool ch = false;
-                    if (!tighten(j, e.val > 0, v, ch)) return false;
+                    if (!tighten(j, e.val > 0, v, ch, err)) return false;
                     if (ch) on_change(j);
                 }
             }
