@@ -334,9 +334,9 @@ private:
             up_[j] = nu;
             ch2 = true;
         }
-        if (lo_[j] > up_[j]) {
+        if (lo_[j] > up_[j]) { // crossed within the tolerance: fix at the column's own bound, never outside it
             if (is_int_[j] || lo_[j] - up_[j] > inf_tol_of(up_[j])) return false;
-            const double v = ch1 ? lo_[j] : up_[j];
+            const double v = ch1 && !ch2 ? up_[j] : (ch2 && !ch1 ? lo_[j] : 0.5 * (lo_[j] + up_[j]));
             lo_[j] = up_[j] = v;
         }
         counts_.bounds_tightened += (ch1 ? 1 : 0) + (ch2 ? 1 : 0);
