@@ -10,6 +10,7 @@
 #include "branching.hpp"
 #include "cut_loop.hpp"
 #include "cut_pool.hpp"
+#include "detail/clique.hpp"
 #include "detail/cmir.hpp"
 #include "detail/gomory.hpp"
 #include "detail/knapsack_cover.hpp"
@@ -19,6 +20,7 @@
 #include "node_domain.hpp"
 #include "options.hpp"
 #include "outcome.hpp"
+#include "presolve.hpp"
 #include "pseudocosts.hpp"
 #include "reduced_cost_fixing.hpp"
 #include "search_log.hpp"
@@ -87,6 +89,7 @@ public:
             const auto [lo, up] = rounded_bounds(prob_, is_int_, opt_.tol.integrality);
             knapsacks_ = detail::knapsack_cover_separator(prob_, lo, up, is_int_);
             cmir_ = detail::cmir_separator(prob_, lo, up, is_int_);
+            if (opt_.clique_cuts) cliques_ = detail::clique_separator(prob_, lo, up, is_int_);
         }
         locks_ = compute_locks(prob_);
         integral_objective_ = has_integral_objective(prob_, is_int_);
@@ -123,7 +126,13 @@ public:
     termination solve() {
         clock_ = stopwatch{};
         stats_ = {};
-        run();
+        inner_logged_ = false;
+        // The presolve works on the model's own columns and rows: separators and heuristics see the
+        // original space, so with any of them the search runs on the original problem.
+        if (opt_.presolve && separation_.empty() && heuristics_.empty())
+            run_presolved();
+        else
+            run();
         stats_.seconds = clock_.elapsed_s();
         log_line(' ', true);
         return status_;
@@ -214,6 +223,7 @@ private:
     }
 
     void log_line(char mark, bool final_line) {
+        if (inner_logged_) return;
         search_progress p;
         p.nodes = stats_.nodes;
         p.open = queue_.size();
@@ -258,11 +268,17 @@ private:
             for (auto& h : heuristics_) h(ctx, proposals);
             for (auto& p : proposals) try_incumbent(std::move(p), "user heuristic");
         }
-        if (opt_.dive_every <= 0 || (nd.depth != 0 && stats_.nodes % opt_.dive_every != 0)) return false;
+        const int every = !has_solution() && opt_.dive_every_before_incumbent > 0
+                              ? std::min(opt_.dive_every, opt_.dive_every_before_incumbent)
+                              : opt_.dive_every;
+        if (opt_.dive_every <= 0 || (nd.depth != 0 && stats_.nodes % every != 0)) return false;
+        // The rules take turns: nearest rounding, then rounding up (which suits partitioning rows).
+        const dive_rule rule = (dives_++ % 2 == 0) ? dive_rule::fractional : dive_rule::up;
         fractional_dive(*lp_, domain_, x_, is_int_, opt_.tol.integrality, opt_.dive_depth, cutoff(), lp_solver(),
                         [this](const std::vector<double>& x) {
                             if (separation_.check(x)) try_incumbent(x, "diving");
-                        });
+                        },
+                        rule);
         return true;
     }
 
@@ -397,6 +413,7 @@ private:
         cut_loop_.restart();
         queue_.clear();
         selections_ = 0;
+        dives_ = 0;
         unproven_ = false;
         lp_unbounded_ = false;
         if (domain_.empty()) {
@@ -440,6 +457,93 @@ private:
             status_ = unproven_ ? termination::numerical_error : termination::optimal;
     }
 
+    /// Presolves, searches the reduced problem with a driver of its own, and maps its incumbent back;
+    /// the incumbent must pass the check against this (the original) problem, or the search is run again
+    /// on the original with the time left. The inner bound is valid here: every reduction keeps the
+    /// integer-feasible points.
+    void run_presolved() {
+        presolve_settings ps;
+        ps.bounds = opt_.presolve_bounds;
+        ps.coefficients = opt_.presolve_coefficients;
+        ps.probing = opt_.presolve_probing;
+        ps.probing_seconds = opt_.presolve_probing_seconds;
+        ps.integrality = opt_.tol.integrality;
+        mip_presolver pre(prob_, is_int_, ps);
+        const presolve_status ps_status = pre.run(opt_.lim.time);
+        const presolve_counts& pc = pre.counts();
+        stats_.presolved = true;
+        stats_.presolve_rows_removed = pc.rows_removed;
+        stats_.presolve_columns_removed = pc.columns_removed;
+        stats_.presolve_bounds_tightened = pc.bounds_tightened;
+        stats_.presolve_coefficients_tightened = pc.coefficients_tightened;
+        stats_.presolve_probing_fixings = pc.probing_fixings;
+        stats_.presolve_seconds = pc.seconds;
+        if (opt_.log.enabled(log_level::info)) {
+            char buf[320];
+            std::snprintf(buf, sizeof buf,
+                          "presolve: %d rows, %d columns -> %d rows, %d columns; %d bounds and %d coefficients "
+                          "tightened, %d probing fixings; %.2fs%s",
+                          prob_.num_rows(), n_, ps_status == presolve_status::infeasible ? 0 : pre.reduced().num_rows(),
+                          ps_status == presolve_status::infeasible ? 0 : pre.reduced().num_cols(), pc.bounds_tightened,
+                          pc.coefficients_tightened, pc.probing_fixings, pc.seconds,
+                          ps_status == presolve_status::infeasible ? " (infeasible)" : "");
+            opt_.log(log_level::info, buf);
+        }
+        if (ps_status == presolve_status::infeasible) {
+            if (has_solution()) return fall_back("presolve found infeasible a problem with a feasible start");
+            status_ = termination::infeasible;
+            best_bound_ = lp::inf;
+            return;
+        }
+        const lp::lp_problem& red = pre.reduced();
+        if (red.num_cols() == 0) { // every column fixed
+            const std::vector<double> x = pre.postsolve({});
+            if (!feasible(x)) return fall_back("the presolved point fails the original problem");
+            best_bound_ = objective_at(prob_, x);
+            try_incumbent(x, "presolve");
+            status_ = termination::optimal;
+            best_bound_ = incumbent_value_;
+            return;
+        }
+        mip_options io = opt_;
+        io.presolve = false;
+        branch_and_cut<Lp> inner(red, io);
+        if (has_solution()) inner.add_start(pre.reduce(incumbent_));
+        const termination t = inner.solve();
+        inner_logged_ = true; // the inner driver wrote the search's log, in the same objective
+        const std::int64_t starts = stats_.incumbents;
+        best_bound_ = t == termination::infeasible ? lp::inf : inner.bound(); // inner works on prob_'s minimization
+        if (inner.has_solution()) {
+            const std::vector<double> x = pre.postsolve(inner.solution());
+            if (!feasible(x)) return fall_back("the presolved search's solution fails the original problem");
+            try_incumbent(x, "presolved search");
+        }
+        {
+            mip_statistics st = inner.statistics();
+            st.presolved = true;
+            st.presolve_rows_removed = stats_.presolve_rows_removed;
+            st.presolve_columns_removed = stats_.presolve_columns_removed;
+            st.presolve_bounds_tightened = stats_.presolve_bounds_tightened;
+            st.presolve_coefficients_tightened = stats_.presolve_coefficients_tightened;
+            st.presolve_probing_fixings = stats_.presolve_probing_fixings;
+            st.presolve_seconds = stats_.presolve_seconds;
+            st.incumbents += starts;
+            stats_ = st;
+        }
+        if (t == termination::infeasible && has_solution())
+            return fall_back("the presolved problem is infeasible, yet a start is feasible");
+        status_ = t;
+        if (has_solution()) best_bound_ = std::min(best_bound_, incumbent_value_);
+        if (t == termination::optimal && !has_solution()) return fall_back("the presolved search is optimal without a solution");
+    }
+
+    void fall_back(const char* why) {
+        if (opt_.log.enabled(log_level::info)) opt_.log(log_level::info, std::string("presolve: ") + why + "; solving the original problem");
+        stats_.presolved = false;
+        inner_logged_ = false;
+        run();
+    }
+
     mip_options opt_;
     lp::lp_problem prob_; ///< the problem as a minimization
     double sense_ = 1.0;
@@ -455,10 +559,12 @@ private:
     cut_pool pool_;
     detail::knapsack_cover_separator knapsacks_;
     detail::cmir_separator cmir_;
+    detail::clique_separator cliques_;
     pseudocost_table pseudocosts_;
 
     detail::node_queue<node> queue_;
     std::int64_t selections_ = 0;
+    std::int64_t dives_ = 0;
     node plunge_;
     bool has_plunge_ = false;
 
@@ -469,12 +575,13 @@ private:
     const char* last_source_ = "";
     bool unproven_ = false;
     bool lp_unbounded_ = false;
+    bool inner_logged_ = false; ///< the presolved search's driver wrote the log: this one stays quiet
 
     stopwatch clock_{};
     termination status_ = termination::not_solved;
     mip_statistics stats_{};
     search_log log_;
-    cut_loop<Lp> cut_loop_{opt_, is_int_, pool_, separation_, knapsacks_, cmir_, stats_}; ///< after the members it references
+    cut_loop<Lp> cut_loop_{opt_, is_int_, pool_, separation_, knapsacks_, cmir_, cliques_, stats_}; ///< after the members it references
 };
 
 } // namespace scanplan::mip

@@ -28,6 +28,9 @@ struct mip_options {
     bool knapsack_cuts = true;       ///< lifted knapsack cover cuts from the model's rows
     int knapsack_per_round = 100;    ///< at most this many knapsack cover cuts per round
     int knapsack_tree_cuts = 200;    ///< below the root, knapsack rounds stop once this many were added there (0: root only)
+    bool clique_cuts = true;         ///< clique cuts from the conflict graph of the binaries (rows' pairwise conflicts)
+    int clique_per_round = 100;      ///< at most this many clique cuts per round
+    int clique_tree_cuts = 200;      ///< below the root, clique rounds stop once this many were added there (0: root only)
     bool cmir_cuts = true;           ///< complemented mixed-integer rounding cuts from aggregated model rows
     int cmir_per_round = 50;         ///< at most this many c-MIR cuts per round
     int cmir_tree_cuts = 20;         ///< below the root, c-MIR rounds stop once this many were added there (0: root only)
@@ -38,9 +41,16 @@ struct mip_options {
     int strong_candidates = 8;       ///< unreliable candidates evaluated by strong branching
     int strong_iterations = 60;      ///< dual simplex iterations per strong-branching child
 
+    bool presolve = true;              ///< MIP presolve (mip/presolve.hpp) before the search; skipped with separators or heuristics
+    bool presolve_bounds = true;       ///< ... bound propagation, fixed columns, singleton and redundant rows
+    bool presolve_coefficients = true; ///< ... coefficient tightening on integer columns
+    bool presolve_probing = true;      ///< ... probing on binaries
+    double presolve_probing_seconds = 2.0; ///< at most this long probing (and about 100 passes over the matrix)
+
     bool reduced_cost_fixing = true; ///< tighten bounds by reduced costs against the incumbent
     bool rounding_heuristic = true;  ///< lock-based simple rounding at every node
     int dive_every = 25;             ///< run the diving heuristic every this many nodes (0: never)
+    int dive_every_before_incumbent = 10; ///< ... this many while there is no incumbent (0: as dive_every)
     int dive_depth = 200;            ///< at most this many fixings per dive
 };
 
@@ -52,11 +62,20 @@ struct mip_statistics {
     std::int64_t gomory = 0;          ///< of `cuts`: Gomory mixed-integer cuts
     std::int64_t knapsack_covers = 0; ///< of `cuts`: lifted knapsack cover cuts
     std::int64_t knapsack_tree = 0;   ///< of `knapsack_covers`: added below the root
+    std::int64_t cliques = 0;         ///< of `cuts`: clique cuts
+    std::int64_t clique_tree = 0;     ///< of `cliques`: added below the root
     std::int64_t cmir = 0;            ///< of `cuts`: complemented mixed-integer rounding cuts
     std::int64_t cmir_tree = 0;       ///< of `cmir`: added below the root
     std::int64_t strong_branchings = 0;
     std::int64_t incumbents = 0;
     std::int64_t reduced_cost_fixings = 0;
+    bool presolved = false;             ///< the search ran on the presolved problem (the counts below are set)
+    int presolve_rows_removed = 0;
+    int presolve_columns_removed = 0;
+    int presolve_bounds_tightened = 0;
+    int presolve_coefficients_tightened = 0;
+    int presolve_probing_fixings = 0;
+    double presolve_seconds = 0.0;
     bool root_solved = false;       ///< the root LP was solved (root_bound and root_seconds are set)
     double root_bound = 0.0;        ///< LP bound after the root cut loop, in the problem's own sense
     double root_seconds = 0.0;
