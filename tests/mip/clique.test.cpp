@@ -2,6 +2,8 @@
 // (enumerated), separation finds the triangle cut, and branch-and-cut with clique cuts matches brute force.
 #include <doctest/doctest.h>
 
+#include "../support/integer_mask.hpp"
+
 #include <scanplan/mip/branch_and_cut.hpp>
 #include <scanplan/mip/detail/clique.hpp>
 #include <scanplan/mip/solution_check.hpp>
@@ -15,11 +17,7 @@ using namespace scanplan;
 
 namespace {
 
-std::vector<char> integer_mask(const lp::lp_problem& p) {
-    std::vector<char> is_int(p.num_cols());
-    for (int j = 0; j < p.num_cols(); ++j) is_int[j] = p.col_kind[j] == lp::var_kind::integer;
-    return is_int;
-}
+using test_support::integer_mask;
 
 /// Random rows over binaries (and one bounded integer or continuous column now and then), with
 /// coefficients of both signs, so that the rows imply conflicts between literals and their complements.

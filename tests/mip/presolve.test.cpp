@@ -2,6 +2,8 @@
 // integer points (pure integer) or optimum (mixed), and branch-and-cut with presolve matches brute force.
 #include <doctest/doctest.h>
 
+#include "../support/integer_mask.hpp"
+
 #include <scanplan/lp/simplex.hpp>
 #include <scanplan/mip/branch_and_cut.hpp>
 #include <scanplan/mip/presolve.hpp>
@@ -19,11 +21,7 @@ using namespace scanplan;
 
 namespace {
 
-std::vector<char> integer_mask(const lp::lp_problem& p) {
-    std::vector<char> is_int(p.num_cols());
-    for (int j = 0; j < p.num_cols(); ++j) is_int[j] = p.col_kind[j] == lp::var_kind::integer;
-    return is_int;
-}
+using test_support::integer_mask;
 
 /// A small random MIP: a few integer columns with small bounds (binaries among them), a few continuous ones,
 /// rows of every kind with rhs around a random point (so most are feasible), large coefficients now and then
