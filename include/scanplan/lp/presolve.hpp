@@ -1,5 +1,5 @@
-// presolve: reductions of an LP before the simplex (empty, fixed, singleton, forcing,
-// redundant, free-singleton, dominated) with a postsolve stack and a warm final re-solve.
+// presolve: reductions of an LP before the simplex (empty, fixed, singleton, forcing, redundant,
+// free-singleton, dominated, doubleton, duplicate rows and columns) with a postsolve stack and a warm re-solve.
 #pragma once
 
 #include "../core/status.hpp"
@@ -36,6 +36,9 @@ struct presolve_statistics {
     int implied_free_column_singletons = 0; ///< the same when the row implies the column's bounds
     int dominated_columns = 0;     ///< cost and signs say a bound is optimal: fixed there
     int doubleton_equations = 0;   ///< a x + b y = c: y substituted out, its bounds moved to x
+    int duplicate_rows = 0;        ///< a_k = lambda a_i: row k's bounds moved onto row i, row k dropped
+    int duplicate_columns = 0;     ///< a_k = lambda a_j, c_k = lambda c_j: merged into x_j + lambda x_k
+    int dominated_duplicate_columns = 0; ///< a_k = lambda a_j, c_k != lambda c_j: one of them fixed at a bound
     int rows_removed = 0;
     int columns_removed = 0;
     std::int64_t nonzeros_removed = 0;
@@ -66,6 +69,9 @@ struct presolve_options {
     bool column_singletons = true; ///< free and implied-free column singletons
     bool dominated_columns = true;
     bool doubleton_equations = true;
+    bool duplicate_rows = true;    ///< parallel rows merged
+    bool duplicate_columns = true; ///< parallel columns merged (proportional costs) or one fixed (dominance)
+    double parallel_tol = 1e-12;   ///< relative tolerance of "a_k = lambda a_i" (and of c_k = lambda c_j)
 };
 
 /// Reduces an LP, keeps a stack of the reductions, and maps a solution (point and
@@ -85,6 +91,8 @@ public:
             if (outcome_ == presolve_outcome::reduced && opt_.column_singletons) singleton_column_pass();
             if (outcome_ == presolve_outcome::reduced && opt_.dominated_columns) dominated_pass();
             if (outcome_ == presolve_outcome::reduced && opt_.doubleton_equations) doubleton_pass();
+            if (outcome_ == presolve_outcome::reduced && opt_.duplicate_rows) duplicate_row_pass();
+            if (outcome_ == presolve_outcome::reduced && opt_.duplicate_columns) duplicate_column_pass();
             const int done = removed_count() - before + (stats_.redundant_sides - sides_before);
             const int left = active_rows_ + active_cols_;
             if (done == 0 || done * 1000 < left) break; // little changes
@@ -139,7 +147,8 @@ public:
     }
 
 private:
-    enum class kind : unsigned char { fix_column, drop_row, singleton_row, substitute, doubleton };
+    enum class kind : unsigned char { fix_column, drop_row, singleton_row, substitute, doubleton, duplicate_row,
+                                      duplicate_column };
 
     /// One reduction. fix_column: col, value, status. drop_row: row (its logical becomes basic).
     /// singleton_row: row, col, which bound of col it set (lower/upper, with the row's side).
@@ -147,9 +156,14 @@ private:
     /// the row's other entries, the bounds of row and column at the time.
     /// doubleton: y = col eliminated by row (a y + a_x x = value, x = others[0]); set_lower /
     /// set_upper say that x's bound came from y's, lower_side / upper_side y's status then.
+    /// duplicate_row: row (removed) = a (lambda) times row other (kept) on the active columns;
+    /// set_lower / set_upper: that bound of the kept row came from the removed one; value 1
+    /// if the kept row was an equality after the merge.
+    /// duplicate_column: col (removed) = a (lambda) times col other (kept); other now stands for
+    /// x_other + lambda x_col; clo, cup the kept column's bounds before, rlo, rup the removed one's.
     struct reduction {
         kind what = kind::fix_column;
-        int row = -1, col = -1;
+        int row = -1, col = -1, other = -1;
         double a = 0, value = 0;
         basis_status status = basis_status::at_lower;
         bool set_lower = false, set_upper = false;
@@ -595,6 +609,186 @@ private:
         }
     }
 
+    // ---- duplicate (parallel) rows and columns ------------------------------------
+
+    using entries = std::vector<std::pair<int, double>>;
+
+    /// The entries of `list` whose index is on, sorted by index.
+    static void active_sorted(const entries& list, const std::vector<char>& on, entries& out) {
+        out.clear();
+        for (auto [q, v] : list)
+            if (on[q]) out.emplace_back(q, v);
+        std::sort(out.begin(), out.end());
+    }
+
+    /// A hash of the support and of the entries divided by the first one (log2 |ratio| in
+    /// steps of 2^-16 and its sign): parallel lists hash alike unless a ratio sits on a step's edge.
+    static std::uint64_t parallel_hash(const entries& e) {
+        std::uint64_t h = 0x9e3779b97f4a7c15ull ^ e.size();
+        auto mix = [&h](std::uint64_t v) {
+            h ^= v + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+            h *= 0xff51afd7ed558ccdull;
+        };
+        for (auto [q, v] : e) {
+            const double ratio = v / e.front().second;
+            mix(static_cast<std::uint64_t>(q));
+            mix(static_cast<std::uint64_t>(std::llround(std::log2(std::abs(ratio)) * 65536.0)) * 2 + (ratio < 0));
+        }
+        return h;
+    }
+
+    /// Whether b = lambda a entry by entry (same support, relative tolerance parallel_tol); sets lambda.
+    bool parallel(const entries& a, const entries& b, double& lambda) const {
+        if (a.size() != b.size() || a.empty()) return false;
+        lambda = b.front().second / a.front().second;
+        for (std::size_t q = 0; q < a.size(); ++q) {
+            if (a[q].first != b[q].first) return false;
+            const double want = lambda * a[q].second;
+            if (std::abs(b[q].second - want) > opt_.parallel_tol * std::max(std::abs(b[q].second), std::abs(want)))
+                return false;
+        }
+        return std::isfinite(lambda) && lambda != 0.0;
+    }
+
+    /// Candidate pairs (kept, other, lambda) with other = lambda kept: the lists are sorted by
+    /// hash, and in each run of one hash every list is compared with up to 8 kept ones before it.
+    /// `use(kept, other, lambda)` returns whether other is gone (then it is compared no further).
+    template <class Use>
+    void parallel_candidates(const std::vector<entries>& lists, const std::vector<int>& which, Use&& use) {
+        std::vector<std::pair<std::uint64_t, int>> keys;
+        keys.reserve(which.size());
+        for (int q : which) keys.emplace_back(parallel_hash(lists[q]), q);
+        std::sort(keys.begin(), keys.end());
+        std::vector<int> reps;
+        for (std::size_t s = 0; s < keys.size() && outcome_ == presolve_outcome::reduced;) {
+            std::size_t e = s + 1;
+            while (e < keys.size() && keys[e].first == keys[s].first) ++e;
+            reps.clear();
+            for (std::size_t t = s; t < e && outcome_ == presolve_outcome::reduced; ++t) {
+                const int q = keys[t].second;
+                bool gone = false;
+                double lambda = 0;
+                for (int r : reps)
+                    if (parallel(lists[r], lists[q], lambda) && use(r, q, lambda)) {
+                        gone = true;
+                        break;
+                    }
+                if (!gone && reps.size() < 8) reps.push_back(q);
+            }
+            s = e;
+        }
+    }
+
+    /// Rows i, k with a_k = lambda a_i on the active columns: lambda a_i x in [rlo_k, rup_k] is
+    /// a_i x in [rlo_k/lambda, rup_k/lambda] (sides swapped for lambda < 0), intersected with row i's.
+    void duplicate_row_pass() {
+        const int m = orig_->num_rows();
+        std::vector<entries> lists(m);
+        std::vector<int> which;
+        for (int i = 0; i < m; ++i)
+            if (row_on_[i] && row_count_[i] >= 2) {
+                active_sorted(rows_[i], col_on_, lists[i]);
+                if (lists[i].size() >= 2) which.push_back(i);
+            }
+        parallel_candidates(lists, which, [&](int i, int k, double lambda) {
+            const double l = lambda > 0 ? rlo_[k] / lambda : rup_[k] / lambda;
+            const double u = lambda > 0 ? rup_[k] / lambda : rlo_[k] / lambda;
+            reduction r;
+            r.what = kind::duplicate_row;
+            r.row = k;
+            r.other = i;
+            r.a = lambda;
+            if (l > rlo_[i]) rlo_[i] = l, r.set_lower = true;
+            if (u < rup_[i]) rup_[i] = u, r.set_upper = true;
+            if (rlo_[i] > rup_[i]) {
+                if (rlo_[i] > rup_[i] + opt_.infeasible_tol * (1 + std::abs(rup_[i]))) {
+                    fail(presolve_outcome::infeasible);
+                    return true;
+                }
+                if (r.set_lower) rup_[i] = rlo_[i]; else rlo_[i] = rup_[i];
+            }
+            r.value = rlo_[i] == rup_[i] ? 1.0 : 0.0;
+            remove_row(k, false);
+            stack_.push_back(std::move(r));
+            ++stats_.duplicate_rows;
+            return true;
+        });
+    }
+
+    /// Columns j, k with a_k = lambda a_j on the active rows. Moving x_k by t and x_j by -lambda t
+    /// keeps A x and changes the cost by t (c_k - lambda c_j). Equal ratio: x_j + lambda x_k is one
+    /// column. Otherwise, if x_j can absorb the move without bound, x_k sits at the bound its
+    /// side of the cost difference prefers (and the same with j and k exchanged).
+    void duplicate_column_pass() {
+        const int n = orig_->num_cols();
+        std::vector<entries> lists(n);
+        std::vector<int> which;
+        for (int j = 0; j < n; ++j)
+            if (col_on_[j] && col_count_[j] >= 1) {
+                active_sorted(cols_[j], row_on_, lists[j]);
+                if (!lists[j].empty()) which.push_back(j);
+            }
+        parallel_candidates(lists, which, [&](int j, int k, double lambda) {
+            if (!col_on_[j] || !col_on_[k]) return false;
+            const double delta = cost_[k] - lambda * cost_[j];
+            if (std::abs(delta) <= opt_.parallel_tol * std::max(std::abs(cost_[k]), std::abs(lambda * cost_[j]))) {
+                // Not into a free column: one nonbasic at zero could not be split into two nonbasic
+                // columns (nor one basic without a basic too many).
+                const double kl = lambda > 0 ? lo_[k] : up_[k], ku = lambda > 0 ? up_[k] : lo_[k];
+                const bool free = (lo_[j] == -inf || std::abs(kl) == inf) && (up_[j] == inf || std::abs(ku) == inf);
+                if (free) return false;
+                merge_columns(j, k, lambda);
+                return true;
+            }
+            // Returns whether `fix` (with a_fix = mu a_keep, cost difference d) was fixed.
+            auto dominate = [&](int keep, int fix, double mu, double d) {
+                const bool keep_up = up_[keep] == inf, keep_down = lo_[keep] == -inf;
+                // d > 0: x_fix down, x_keep moves by +mu t; d < 0: x_fix up, x_keep by -mu t.
+                if (d > 0 && (mu > 0 ? keep_up : keep_down)) {
+                    if (!std::isfinite(lo_[fix])) fail(presolve_outcome::unbounded);
+                    else remove_fixed_column(fix, lo_[fix], basis_status::at_lower);
+                    return true;
+                }
+                if (d < 0 && (mu > 0 ? keep_down : keep_up)) {
+                    if (!std::isfinite(up_[fix])) fail(presolve_outcome::unbounded);
+                    else remove_fixed_column(fix, up_[fix], basis_status::at_upper);
+                    return true;
+                }
+                return false;
+            };
+            if (dominate(j, k, lambda, delta)) {
+                ++stats_.dominated_duplicate_columns;
+                return true;
+            }
+            if (dominate(k, j, 1.0 / lambda, cost_[j] - cost_[k] / lambda)) {
+                ++stats_.dominated_duplicate_columns;
+                return false; // j is gone, k stays a candidate (not against j: j is off)
+            }
+            return false;
+        });
+    }
+
+    /// x_j := x_j + lambda x_k with bounds [l_j + min lambda x_k, u_j + max lambda x_k]; k removed.
+    void merge_columns(int j, int k, double lambda) {
+        reduction r;
+        r.what = kind::duplicate_column;
+        r.col = k;
+        r.other = j;
+        r.a = lambda;
+        r.clo = lo_[j], r.cup = up_[j], r.rlo = lo_[k], r.rup = up_[k];
+        const double kl = lambda > 0 ? lambda * lo_[k] : lambda * up_[k];
+        const double ku = lambda > 0 ? lambda * up_[k] : lambda * lo_[k];
+        lo_[j] = lo_[j] == -inf || kl == -inf ? -inf : lo_[j] + kl;
+        up_[j] = up_[j] == inf || ku == inf ? inf : up_[j] + ku;
+        for (auto [i, a] : cols_[k])
+            if (row_on_[i]) --row_count_[i];
+        col_on_[k] = 0;
+        col_count_[k] = 0;
+        --active_cols_;
+        stack_.push_back(std::move(r));
+        ++stats_.duplicate_columns;
+    }
+
     void build_reduced() {
         const lp_problem& p = *orig_;
         reduced_ = lp_problem{};
@@ -651,6 +845,82 @@ private:
         s.b.col_status[r.others[pick].first] = basis_status::basic;
         s.b.row_status[r.row] = r.status;
         y[r.row] = best;
+    }
+
+    /// Undoes a merge x_j' = x_j + lambda x_k: nonbasic at a bound puts both at the bounds that
+    /// make it; basic (or a free one at zero) keeps one basic and the other at a finite bound
+    /// (at zero when free) with both within their bounds.
+    static void split_column(const reduction& r, solution& s) {
+        const int k = r.col, j = r.other;
+        const double lambda = r.a, v = s.x[j];
+        const double lj = r.clo, uj = r.cup, lk = r.rlo, uk = r.rup;
+        const basis_status sj = s.b.col_status[j];
+        const basis_status k_low = lambda > 0 ? basis_status::at_lower : basis_status::at_upper;
+        const basis_status k_up = lambda > 0 ? basis_status::at_upper : basis_status::at_lower;
+        const double xk_low = lambda > 0 ? lk : uk, xk_up = lambda > 0 ? uk : lk;
+        if (sj == basis_status::at_lower && std::isfinite(lj) && std::isfinite(xk_low)) {
+            s.x[j] = lj, s.x[k] = xk_low;
+            s.b.col_status[k] = k_low;
+            return;
+        }
+        if (sj == basis_status::at_upper && std::isfinite(uj) && std::isfinite(xk_up)) {
+            s.x[j] = uj, s.x[k] = xk_up;
+            s.b.col_status[k] = k_up;
+            return;
+        }
+        // Candidates: (x_j, x_k, status_j, status_k), one basic; the least bound violation wins
+        // (0 for one at least: the feasible part of the line x_j + lambda x_k = v ends at a bound).
+        struct cand {
+            double xj, xk;
+            basis_status stj, stk;
+            double mismatch; ///< a free merged column at zero: the other is not at a bound or zero
+        };
+        std::vector<cand> cs;
+        const bool nonbasic = sj != basis_status::basic;
+        // The status of the one not put at a bound: basic, or for a nonbasic merged column the
+        // bound (or zero) its value sits at; mismatch 1 when there is none.
+        auto other = [&](double x, double l, double u, double& mismatch) {
+            mismatch = 0;
+            if (!nonbasic) return basis_status::basic;
+            if (std::isfinite(l) && std::abs(x - l) <= 1e-9 * (1 + std::abs(l))) return basis_status::at_lower;
+            if (std::isfinite(u) && std::abs(x - u) <= 1e-9 * (1 + std::abs(u))) return basis_status::at_upper;
+            if (l == -inf && u == inf) {
+                mismatch = std::abs(x) <= 1e-9 ? 0 : 1;
+                return basis_status::at_zero;
+            }
+            mismatch = 1;
+            return std::isfinite(l) ? basis_status::at_lower : basis_status::at_upper;
+        };
+        auto add_k = [&](double xk, basis_status st) {
+            if (!std::isfinite(xk)) return;
+            double mm = 0;
+            const double xj = v - lambda * xk;
+            const basis_status stj = other(xj, lj, uj, mm);
+            cs.push_back({xj, xk, stj, st, mm});
+        };
+        auto add_j = [&](double xj, basis_status st) {
+            if (!std::isfinite(xj)) return;
+            double mm = 0;
+            const double xk = (v - xj) / lambda;
+            const basis_status stk = other(xk, lk, uk, mm);
+            cs.push_back({xj, xk, st, stk, mm});
+        };
+        add_k(lk, basis_status::at_lower);
+        add_k(uk, basis_status::at_upper);
+        add_j(lj, basis_status::at_lower);
+        add_j(uj, basis_status::at_upper);
+        if (lk == -inf && uk == inf) add_k(0.0, basis_status::at_zero);
+        if (lj == -inf && uj == inf) add_j(0.0, basis_status::at_zero);
+        auto viol = [](double x, double l, double u) { return std::max({0.0, l - x, x - u}) / (1 + std::abs(x)); };
+        double best = inf;
+        for (const cand& c : cs) {
+            const double w = std::max(viol(c.xj, lj, uj), viol(c.xk, lk, uk)) + c.mismatch;
+            if (w < best) {
+                best = w;
+                s.x[j] = c.xj, s.x[k] = c.xk;
+                s.b.col_status[j] = c.stj, s.b.col_status[k] = c.stk;
+            }
+        }
     }
 
     void undo(const reduction& r, solution& s, bool swaps, std::vector<double>& y) const {
@@ -720,6 +990,30 @@ private:
             s.b.row_status[r.row] = row_side;
             break;
         }
+        case kind::duplicate_row: {
+            // The kept row's binding side (its status; for an equality the dual's sign says which
+            // side) goes to the removed row if that bound came from it: the removed row becomes
+            // nonbasic at its matching side, takes the dual / lambda, and the kept row is basic.
+            const int k = r.row, i = r.other;
+            const double lambda = r.a;
+            const basis_status si = s.b.row_status[i];
+            s.b.row_status[k] = basis_status::basic;
+            int side = si == basis_status::at_lower ? -1 : si == basis_status::at_upper ? 1 : 0;
+            if (side != 0 && r.value == 1.0 && !y.empty() && y[i] != 0.0) side = y[i] > 0 ? -1 : 1;
+            const bool from_removed = side < 0 ? r.set_lower : side > 0 ? r.set_upper : false;
+            if (from_removed) {
+                s.b.row_status[i] = basis_status::basic;
+                s.b.row_status[k] = (side < 0) == (lambda > 0) ? basis_status::at_lower : basis_status::at_upper;
+                if (!y.empty()) {
+                    y[k] = y[i] / lambda;
+                    y[i] = 0.0;
+                }
+            } else if (side != 0)
+                s.b.row_status[i] = side < 0 ? basis_status::at_lower : basis_status::at_upper; // its own bound
+            break;
+        }
+        case kind::duplicate_column: split_column(r, s);
+            break;
         }
     }
 };
