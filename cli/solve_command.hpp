@@ -144,6 +144,9 @@ inline int solve_lp_presolved(const lp::lp_problem& problem, const std::string& 
         p["implied_free_column_singletons"] = ps.implied_free_column_singletons;
         p["dominated_columns"] = ps.dominated_columns;
         p["doubleton_equations"] = ps.doubleton_equations;
+        p["duplicate_rows"] = ps.duplicate_rows;
+        p["duplicate_columns"] = ps.duplicate_columns;
+        p["dominated_duplicate_columns"] = ps.dominated_duplicate_columns;
         p["seconds"] = ps.seconds;
         p["reduced_iterations"] = r.reduced_iterations;
         p["final_iterations"] = r.final_iterations;
@@ -159,10 +162,12 @@ inline int solve_lp_presolved(const lp::lp_problem& problem, const std::string& 
         std::printf("presolve    %d rows, %d columns, %lld nonzeros removed in %d passes, %.3f s\n", ps.rows_removed,
                     ps.columns_removed, static_cast<long long>(ps.nonzeros_removed), ps.passes, ps.seconds);
         std::printf("            empty rows %d, empty columns %d, fixed %d, singleton rows %d, forcing %d, redundant %d,\n"
-                    "            redundant sides %d, free singletons %d, implied free %d, dominated %d, doubletons %d\n",
+                    "            redundant sides %d, free singletons %d, implied free %d, dominated %d, doubletons %d,\n"
+                    "            duplicate rows %d, duplicate columns %d (merged) and %d (dominated)\n",
                     ps.empty_rows, ps.empty_columns, ps.fixed_columns, ps.singleton_rows, ps.forcing_rows,
                     ps.redundant_rows, ps.redundant_sides, ps.free_column_singletons, ps.implied_free_column_singletons,
-                    ps.dominated_columns, ps.doubleton_equations);
+                    ps.dominated_columns, ps.doubleton_equations, ps.duplicate_rows, ps.duplicate_columns,
+                    ps.dominated_duplicate_columns);
         if (r.fell_back) std::printf("            fell back to the original LP: %s\n", r.fallback_reason.c_str());
         std::printf("time        %.3f s\n", r.seconds);
     }

@@ -68,4 +68,30 @@ TEST_CASE("scanplan solve: a presolve proof of infeasibility is checked by solvi
     CHECK(nlohmann::json::parse(off.out)["status"] == "infeasible");
 }
 
+TEST_CASE("scanplan solve: duplicate rows and columns are counted in the JSON and the summary") {
+    // R2 = -2 R1 (x + 2y in [1.5, 3] after the merge), Z = 2 W with the cost ratio 2 (merged).
+    scanplan::test::temp_dir dir;
+    const std::string file = (dir.path() / "dup.mps").string();
+    std::ofstream(file) << "NAME          DUP\nROWS\n N  COST\n G  R1\n L  R2\n L  R3\nCOLUMNS\n"
+                           "    X         COST         1.0   R1           1.0\n"
+                           "    X         R2          -2.0   R3           1.0\n"
+                           "    Y         COST         1.0   R1           2.0\n"
+                           "    Y         R2          -4.0\n"
+                           "    W         COST        -1.0   R3           1.0\n"
+                           "    Z         COST        -2.0   R3           2.0\n"
+                           "RHS\n    RHS       R1           1.0   R2          -3.0\n"
+                           "    RHS       R3           3.0\n"
+                           "BOUNDS\n UP BND       W            2.0\n UP BND       Z            1.0\nENDATA\n";
+    const auto r = scanplan::test::run_process(std::string(SCANPLAN_CLI) + " solve " + file + " --json");
+    REQUIRE(r.exit_code == 0);
+    const auto j = nlohmann::json::parse(r.out);
+    CHECK(j["status"] == "optimal");
+    CHECK(j["objective"].get<double>() == doctest::Approx(0.75 - 3.0));
+    CHECK(j["presolve"]["duplicate_rows"].get<int>() == 1);
+    CHECK(j["presolve"]["duplicate_columns"].get<int>() == 1);
+    CHECK(j["presolve"]["dominated_duplicate_columns"].get<int>() == 0);
+    const auto t = scanplan::test::run_process(std::string(SCANPLAN_CLI) + " solve " + file);
+    CHECK(t.out.find("duplicate rows 1, duplicate columns 1 (merged) and 0 (dominated)") != std::string::npos);
+}
+
 #endif
