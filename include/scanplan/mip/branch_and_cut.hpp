@@ -471,13 +471,7 @@ private:
         mip_presolver pre(prob_, is_int_, ps);
         const presolve_status ps_status = pre.run(opt_.lim.time);
         const presolve_counts& pc = pre.counts();
-        stats_.presolved = true;
-        stats_.presolve_rows_removed = pc.rows_removed;
-        stats_.presolve_columns_removed = pc.columns_removed;
-        stats_.presolve_bounds_tightened = pc.bounds_tightened;
-        stats_.presolve_coefficients_tightened = pc.coefficients_tightened;
-        stats_.presolve_probing_fixings = pc.probing_fixings;
-        stats_.presolve_seconds = pc.seconds;
+        set_presolve_counts(stats_, pc);
         if (opt_.log.enabled(log_level::info)) {
             char buf[320];
             std::snprintf(buf, sizeof buf,
@@ -520,13 +514,7 @@ private:
         }
         {
             mip_statistics st = inner.statistics();
-            st.presolved = true;
-            st.presolve_rows_removed = stats_.presolve_rows_removed;
-            st.presolve_columns_removed = stats_.presolve_columns_removed;
-            st.presolve_bounds_tightened = stats_.presolve_bounds_tightened;
-            st.presolve_coefficients_tightened = stats_.presolve_coefficients_tightened;
-            st.presolve_probing_fixings = stats_.presolve_probing_fixings;
-            st.presolve_seconds = stats_.presolve_seconds;
+            set_presolve_counts(st, pc);
             st.incumbents += starts;
             stats_ = st;
         }
@@ -535,6 +523,17 @@ private:
         status_ = t;
         if (has_solution()) best_bound_ = std::min(best_bound_, incumbent_value_);
         if (t == termination::optimal && !has_solution()) return fall_back("the presolved search is optimal without a solution");
+    }
+
+    /// The presolve's counts in the statistics (which then say the search ran presolved).
+    static void set_presolve_counts(mip_statistics& st, const presolve_counts& pc) {
+        st.presolved = true;
+        st.presolve_rows_removed = pc.rows_removed;
+        st.presolve_columns_removed = pc.columns_removed;
+        st.presolve_bounds_tightened = pc.bounds_tightened;
+        st.presolve_coefficients_tightened = pc.coefficients_tightened;
+        st.presolve_probing_fixings = pc.probing_fixings;
+        st.presolve_seconds = pc.seconds;
     }
 
     void fall_back(const char* why) {

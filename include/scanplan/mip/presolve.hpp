@@ -348,14 +348,33 @@ private:
         if (lo_[j] == up_[j] && col_alive_[j]) remove_fixed(j);
     }
 
-    /// Propagation to a fixed point (or the work limit) with row simplification.
+    /// Propagation to a fixed point (or the work limit) with row simplification: every row queued.
     void propagate_all(const budget& time) {
         for (int j = 0; j < n_; ++j)
             if (col_alive_[j] && lo_[j] == up_[j]) remove_fixed(j);
         for (int i = 0; i < m_; ++i) push(i);
+        run_queue(time, all_rows_limit);
+    }
+
+    /// The work limit of run_queue: base + per_entry * (nnz + rows) row entries. `full` is the accounting
+    /// of a propagation of every row (a row is charged before the limit test, the clock read every 1024
+    /// units); otherwise (after a few changes, while probing) a row is charged after it and the clock read
+    /// for each row.
+    struct queue_limit {
+        std::int64_t base;
+        std::int64_t per_entry;
+        bool full;
+    };
+    static constexpr queue_limit all_rows_limit{50, 20, true};
+    static constexpr queue_limit changes_limit{1000, 2, false};
+
+    /// Runs the queued rows (simplified, then propagated; columns that change queue their rows) until the
+    /// queue is empty; past the work limit the queue is drained with row simplification only. Sets
+    /// infeasible_ on an empty domain.
+    void run_queue(const budget& time, queue_limit lim) {
         std::int64_t work = 0;
-        std::int64_t limit = 50;
-        for (const auto& r : rows_) limit += 20 * static_cast<std::int64_t>(r.size() + 1);
+        std::int64_t limit = lim.base;
+        for (const auto& r : rows_) limit += lim.per_entry * static_cast<std::int64_t>(r.size() + 1);
         std::size_t head = 0;
         while (head < queue_.size()) {
             const int i = queue_[head++];
@@ -363,15 +382,21 @@ private:
             if (!row_alive_[i]) continue;
             if (!simplify_row(i)) {
                 infeasible_ = true;
-                return;
+                break;
             }
             if (!row_alive_[i]) continue;
-            work += static_cast<std::int64_t>(rows_[i].size()) + 1;
-            if (work > limit || ((work & 1023) == 0 && time.exhausted())) continue; // drain the queue without propagating
+            const std::int64_t cost = static_cast<std::int64_t>(rows_[i].size()) + 1;
+            if (lim.full) {
+                work += cost;
+                if (work > limit || ((work & 1023) == 0 && time.exhausted())) continue; // drain without propagating
+            } else {
+                if (work > limit || time.exhausted()) continue;
+                work += cost;
+            }
             std::vector<int> changed;
             if (!propagate_row(i, [&](int j) { changed.push_back(j); })) {
                 infeasible_ = true;
-                return;
+                break;
             }
             counts_.bounds_tightened += static_cast<int>(changed.size());
             for (int j : changed) bound_changed(j);
@@ -380,6 +405,7 @@ private:
                 head = 0;
             }
         }
+        for (std::size_t h = head; h < queue_.size(); ++h) dirty_[queue_[h]] = 0;
         queue_.clear();
     }
 
@@ -522,7 +548,7 @@ private:
                 ++counts_.probing_fixings;
                 ++counts_.bounds_tightened;
                 bound_changed(j);
-                propagate_queue(time);
+                run_queue(time, changes_limit);
                 if (infeasible_) return;
                 continue;
             }
@@ -552,38 +578,10 @@ private:
                 }
             }
             if (any) {
-                propagate_queue(time);
+                run_queue(time, changes_limit);
                 if (infeasible_) return;
             }
         }
-    }
-
-    /// Runs the rows queued by bound_changed (outside probing).
-    void propagate_queue(const budget& time) {
-        std::size_t head = 0;
-        std::int64_t work = 0;
-        std::int64_t limit = 1000;
-        for (const auto& r : rows_) limit += 2 * static_cast<std::int64_t>(r.size() + 1);
-        while (head < queue_.size()) {
-            const int i = queue_[head++];
-            dirty_[i] = 0;
-            if (!row_alive_[i]) continue;
-            if (!simplify_row(i)) {
-                infeasible_ = true;
-                break;
-            }
-            if (!row_alive_[i] || work > limit || time.exhausted()) continue;
-            work += static_cast<std::int64_t>(rows_[i].size()) + 1;
-            std::vector<int> changed;
-            if (!propagate_row(i, [&](int j) { changed.push_back(j); })) {
-                infeasible_ = true;
-                break;
-            }
-            counts_.bounds_tightened += static_cast<int>(changed.size());
-            for (int j : changed) bound_changed(j);
-        }
-        for (int i : queue_) dirty_[i] = 0;
-        queue_.clear();
     }
 
     // ------------------------------------------------------------------ build
