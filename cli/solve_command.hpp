@@ -88,6 +88,10 @@ inline int solve_mip(const lp::lp_problem& problem, const std::string& path, con
             p["bounds_tightened"] = st.presolve_bounds_tightened;
             p["coefficients_tightened"] = st.presolve_coefficients_tightened;
             p["probing_fixings"] = st.presolve_probing_fixings;
+            p["parallel_merged"] = st.presolve_parallel_merged;
+            p["parallel_fixed"] = st.presolve_parallel_fixed;
+            p["dominated_fixed"] = st.presolve_dominated_fixed;
+            p["implied_integers"] = st.presolve_implied_integers;
             p["seconds"] = st.presolve_seconds;
             j["mip_presolve"] = p;
         } else {

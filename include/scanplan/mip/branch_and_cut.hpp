@@ -467,19 +467,24 @@ private:
         ps.coefficients = opt_.presolve_coefficients;
         ps.probing = opt_.presolve_probing;
         ps.probing_seconds = opt_.presolve_probing_seconds;
+        ps.parallel = opt_.presolve_parallel;
+        ps.dominated = opt_.presolve_dominated;
+        ps.implied_integers = opt_.presolve_implied_integers;
         ps.integrality = opt_.tol.integrality;
         mip_presolver pre(prob_, is_int_, ps);
         const presolve_status ps_status = pre.run(opt_.lim.time);
         const presolve_counts& pc = pre.counts();
         set_presolve_counts(stats_, pc);
         if (opt_.log.enabled(log_level::info)) {
-            char buf[320];
+            char buf[480];
             std::snprintf(buf, sizeof buf,
                           "presolve: %d rows, %d columns -> %d rows, %d columns; %d bounds and %d coefficients "
-                          "tightened, %d probing fixings; %.2fs%s",
+                          "tightened, %d probing fixings, %d parallel columns merged and %d fixed, %d dominated "
+                          "columns fixed, %d implied integers; %.2fs%s",
                           prob_.num_rows(), n_, ps_status == presolve_status::infeasible ? 0 : pre.reduced().num_rows(),
                           ps_status == presolve_status::infeasible ? 0 : pre.reduced().num_cols(), pc.bounds_tightened,
-                          pc.coefficients_tightened, pc.probing_fixings, pc.seconds,
+                          pc.coefficients_tightened, pc.probing_fixings, pc.parallel_merged, pc.parallel_fixed,
+                          pc.dominated_fixed, pc.implied_integers, pc.seconds,
                           ps_status == presolve_status::infeasible ? " (infeasible)" : "");
             opt_.log(log_level::info, buf);
         }
@@ -533,6 +538,10 @@ private:
         st.presolve_bounds_tightened = pc.bounds_tightened;
         st.presolve_coefficients_tightened = pc.coefficients_tightened;
         st.presolve_probing_fixings = pc.probing_fixings;
+        st.presolve_parallel_merged = pc.parallel_merged;
+        st.presolve_parallel_fixed = pc.parallel_fixed;
+        st.presolve_dominated_fixed = pc.dominated_fixed;
+        st.presolve_implied_integers = pc.implied_integers;
         st.presolve_seconds = pc.seconds;
     }
 

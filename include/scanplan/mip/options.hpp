@@ -45,6 +45,9 @@ struct mip_options {
     bool presolve_bounds = true;       ///< ... bound propagation, fixed columns, singleton and redundant rows
     bool presolve_coefficients = true; ///< ... coefficient tightening on integer columns
     bool presolve_probing = true;      ///< ... probing on binaries
+    bool presolve_parallel = true;     ///< ... parallel columns (merged, or fixed by dominance)
+    bool presolve_dominated = true;    ///< ... dominated columns fixed at a bound
+    bool presolve_implied_integers = true; ///< ... implied-integer continuous columns flagged
     double presolve_probing_seconds = 2.0; ///< at most this long probing (and about 100 passes over the matrix)
 
     bool reduced_cost_fixing = true; ///< tighten bounds by reduced costs against the incumbent
@@ -75,6 +78,10 @@ struct mip_statistics {
     int presolve_bounds_tightened = 0;
     int presolve_coefficients_tightened = 0;
     int presolve_probing_fixings = 0;
+    int presolve_parallel_merged = 0;  ///< columns merged into a parallel one
+    int presolve_parallel_fixed = 0;   ///< parallel columns with other costs fixed at a bound
+    int presolve_dominated_fixed = 0;  ///< dominated columns fixed at a bound
+    int presolve_implied_integers = 0; ///< continuous columns flagged implied-integer
     double presolve_seconds = 0.0;
     bool root_solved = false;       ///< the root LP was solved (root_bound and root_seconds are set)
     double root_bound = 0.0;        ///< LP bound after the root cut loop, in the problem's own sense

@@ -1,5 +1,5 @@
-// MIP presolve for the branch-and-cut: reductions that keep every integer-feasible point (bound propagation,
-// fixed columns, empty/singleton/redundant rows, coefficient tightening, probing), and the map back to the original.
+// MIP presolve for the branch-and-cut: bound propagation, fixed columns, empty/singleton/redundant rows, coefficient
+// tightening, probing, parallel and dominated columns, implied integers; and the map back to the original.
 #pragma once
 
 #include "../core/budget.hpp"
@@ -14,13 +14,18 @@
 
 namespace scanplan::mip {
 
-/// Which reductions run, and their tolerances. Every reduction is primal: it
-/// keeps the set of integer-feasible points (up to the tolerances), so the
-/// reduced problem has the same optimum and any bound on it holds for the original.
+/// Which reductions run, and their tolerances. Bounds, coefficients and probing keep the set of
+/// integer-feasible points (up to the tolerances); parallel columns map it onto the reduced problem's
+/// (postsolve splits a merged column back); the dominance fixings (parallel columns with other costs,
+/// dominated columns) drop feasible points but keep an optimal one. So the reduced problem has the same
+/// optimum (or is infeasible or unbounded with the original), and any bound on it holds for the original.
 struct presolve_settings {
     bool bounds = true;       ///< activity-based bound propagation, singleton rows to bounds, redundant rows dropped
     bool coefficients = true; ///< coefficient tightening of one-sided rows on integer columns
     bool probing = true;      ///< fix each binary to 0 and 1 and propagate: fix the other side when one is infeasible
+    bool parallel = true;     ///< parallel columns: merged (proportional costs) or one fixed at a bound (dominance)
+    bool dominated = true;    ///< a column dominated by one unbounded in the direction that helps: fixed at its bound
+    bool implied_integers = true; ///< continuous columns integer in every feasible point: flagged (implied_integer())
     int max_passes = 20;
     double probing_seconds = 2.0;  ///< at most this long probing (also capped by the budget and a work limit)
     double feasibility = 1e-9;     ///< slack of the redundancy tests (relative to 1 + |row bound|)
@@ -37,6 +42,10 @@ struct presolve_counts {
     int coefficients_tightened = 0; ///< matrix coefficients reduced (with the row bound)
     int probing_fixings = 0;        ///< binaries fixed because one value is infeasible
     int probing_implications = 0;   ///< bound changes implied by a binary's value (found while probing)
+    int parallel_merged = 0;        ///< columns merged into a parallel one (x_j + lambda x_k)
+    int parallel_fixed = 0;         ///< columns fixed at a bound because a parallel one with other costs dominates
+    int dominated_fixed = 0;        ///< columns fixed at a bound because a dominating column is unbounded
+    int implied_integers = 0;       ///< continuous columns of the reduced problem flagged implied-integer
     double seconds = 0.0;
 };
 
@@ -55,14 +64,22 @@ public:
         init();
         if (!infeasible_ && set_.bounds) propagate_all(time);
         for (int pass = 0; pass < set_.max_passes && !infeasible_ && !time.exhausted(); ++pass) {
-            const int before = counts_.bounds_tightened + counts_.coefficients_tightened + counts_.probing_fixings;
+            const int before = counts_.bounds_tightened + counts_.coefficients_tightened + counts_.probing_fixings +
+                               column_reductions();
             if (set_.coefficients) tighten_coefficients();
             if (!infeasible_ && set_.bounds) propagate_all(time);
             if (!infeasible_ && set_.probing && pass == 0) {
                 probe(time);
                 if (!infeasible_ && set_.bounds) propagate_all(time);
             }
-            if (counts_.bounds_tightened + counts_.coefficients_tightened + counts_.probing_fixings == before) break;
+            if (!infeasible_ && (set_.parallel || set_.dominated)) {
+                if (set_.parallel) parallel_columns();
+                if (set_.dominated) dominated_columns();
+                if (!infeasible_ && set_.bounds) propagate_all(time);
+            }
+            if (counts_.bounds_tightened + counts_.coefficients_tightened + counts_.probing_fixings + column_reductions() ==
+                before)
+                break;
         }
         if (!infeasible_) build();
         counts_.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -71,17 +88,26 @@ public:
 
     const lp::lp_problem& reduced() const { return red_; }
     const presolve_counts& counts() const { return counts_; }
-    /// Original column of each reduced column.
+    /// Original column of each reduced column (a merged column: the one it kept, x_j + lambda x_k).
     const std::vector<int>& kept_columns() const { return kept_cols_; }
+    /// Per reduced column: a continuous column that is integer in every feasible point of the reduced
+    /// problem (an equality row on integer columns with integral ratios and right-hand side), so cut
+    /// generators may treat it as integer. Branching need not (it is integer once the others are).
+    const std::vector<char>& implied_integer() const { return implied_int_; }
 
-    /// A point of the reduced problem as a point of the original (removed columns at their fixed values).
+    /// A point of the reduced problem as a point of the original: removed columns at their fixed values,
+    /// merged columns split back into their two within the bounds (the last merge first).
     std::vector<double> postsolve(const std::vector<double>& xr) const {
         std::vector<double> x(fixed_value_);
         for (std::size_t k = 0; k < kept_cols_.size() && k < xr.size(); ++k) x[kept_cols_[k]] = xr[k];
+        for (auto it = merges_.rbegin(); it != merges_.rend(); ++it) split(*it, x);
         return x;
     }
-    /// A point of the original restricted to the reduced problem's columns.
-    std::vector<double> reduce(const std::vector<double>& x) const {
+    /// A point of the original as a point of the reduced problem (merged columns summed; the columns
+    /// removed are dropped, whatever their value: the result need not be feasible).
+    std::vector<double> reduce(const std::vector<double>& x0) const {
+        std::vector<double> x(x0);
+        for (const merge_record& r : merges_) x[r.j] += r.lambda * x[r.k];
         std::vector<double> xr(kept_cols_.size());
         for (std::size_t k = 0; k < kept_cols_.size(); ++k) xr[k] = x[kept_cols_[k]];
         return xr;
@@ -92,6 +118,41 @@ private:
         int col;
         double val;
     };
+    /// Column k merged into column j: the reduced x_j stands for x_j + lambda x_k; the bounds are the two
+    /// columns' at the merge.
+    struct merge_record {
+        int j, k;
+        double lambda;
+        double lj, uj, lk, uk;
+        bool integer;
+    };
+
+    int column_reductions() const { return counts_.parallel_merged + counts_.parallel_fixed + counts_.dominated_fixed; }
+
+    /// Splits the merged value x[j] into x_j + lambda x_k with both within their bounds: x_k as close to 0
+    /// as the bounds allow (an integer for integer columns: the bounds and the value are integers then).
+    static void split(const merge_record& r, std::vector<double>& x) {
+        double v = x[r.j];
+        if (r.integer) v = std::round(v);
+        const double lam = r.lambda;
+        // x_j = v - lam x_k in [lj, uj]
+        double lo_t = lam > 0 ? (v - r.uj) / lam : (v - r.lj) / lam;
+        double hi_t = lam > 0 ? (v - r.lj) / lam : (v - r.uj) / lam;
+        if (r.integer) { // lam = +-1: exact integers, but guard the round-off all the same
+            lo_t = std::ceil(lo_t - 1e-9);
+            hi_t = std::floor(hi_t + 1e-9);
+        }
+        const double a = std::max(r.lk, lo_t), b = std::min(r.uk, hi_t);
+        double xk;
+        if (a <= b)
+            xk = std::clamp(0.0, a, b);
+        else // v outside the merged bounds by round-off: the nearer end
+            xk = std::clamp(std::isfinite(a) ? a : b, r.lk, r.uk);
+        if (!std::isfinite(xk)) xk = std::isfinite(r.lk) ? r.lk : (std::isfinite(r.uk) ? r.uk : 0.0);
+        x[r.k] = xk;
+        x[r.j] = v - lam * xk;
+    }
+
     struct activity {
         double min = 0, max = 0; // finite parts
         int min_inf = 0, max_inf = 0;
@@ -113,6 +174,8 @@ private:
         col_alive_.assign(n_, 1);
         fixed_value_.assign(n_, 0.0);
         offset_ = p.objective_offset;
+        sense_ = p.sense == lp::objective_sense::maximize ? -1.0 : 1.0;
+        merges_.clear();
         for (int j = 0; j < n_; ++j)
             for (int k = p.matrix.start[j]; k < p.matrix.start[j + 1]; ++k)
                 if (p.matrix.value[k] != 0.0) {
@@ -584,6 +647,212 @@ private:
         }
     }
 
+    // ------------------------------------------------------- parallel columns
+    /// The alive columns' entries (row, value) from the alive rows, rows ascending.
+    std::vector<std::vector<entry>> column_entries() const {
+        std::vector<std::vector<entry>> cols(n_);
+        for (int i = 0; i < m_; ++i)
+            if (row_alive_[i])
+                for (const entry& e : rows_[i])
+                    if (col_alive_[e.col]) cols[e.col].push_back({i, e.val});
+        return cols;
+    }
+    double cost_of(int j) const { return sense_ * orig_->cost[j]; }
+    bool same_type(int j, int k) const { return (is_int_[j] != 0) == (is_int_[k] != 0); }
+
+    /// Columns j, k with a_k = lambda a_j on the same rows and of the same type (integers: lambda = +-1).
+    /// Costs c_k = lambda c_j: merged (x_j + lambda x_k, bounds summed); else a shift of t along
+    /// (x_j + lambda t, x_k - t) keeps every row and changes the cost by t (lambda c_j - c_k), so when x_j
+    /// is unbounded in the direction of the shift that helps, x_k is fixed at its bound (docs/mip.md).
+    void parallel_columns() {
+        const auto cols = column_entries();
+        std::vector<std::pair<std::uint64_t, int>> keys;
+        for (int j = 0; j < n_; ++j) {
+            if (!col_alive_[j] || cols[j].empty() || lo_[j] == up_[j]) continue;
+            const double s = cols[j][0].val;
+            std::uint64_t h = is_int_[j] ? 0x9e3779b97f4a7c15ULL : 0x1234567ULL;
+            for (const entry& e : cols[j]) {
+                const double r = std::clamp(e.val / s * 1048576.0, -4e18, 4e18);
+                const auto q = static_cast<std::int64_t>(std::llround(r));
+                h = (h ^ static_cast<std::uint64_t>(e.col)) * 0x100000001b3ULL;
+                h = (h ^ static_cast<std::uint64_t>(q)) * 0x100000001b3ULL;
+            }
+            keys.push_back({h, j});
+        }
+        std::sort(keys.begin(), keys.end());
+        for (std::size_t g = 0; g < keys.size();) {
+            std::size_t e = g + 1;
+            while (e < keys.size() && keys[e].first == keys[g].first) ++e;
+            for (std::size_t a = g + 1; a < e; ++a) {
+                const int k = keys[a].second;
+                // against the earlier columns of the group still alive (a few)
+                for (std::size_t b = g, tries = 0; b < a && tries < 8; ++b) {
+                    const int j = keys[b].second;
+                    if (!col_alive_[j] || !col_alive_[k] || lo_[j] == up_[j] || lo_[k] == up_[k]) continue;
+                    ++tries;
+                    double lam = 0;
+                    if (!parallel(cols[j], cols[k], lam)) continue;
+                    if (!same_type(j, k)) continue;
+                    if (is_int_[j] && std::abs(std::abs(lam) - 1.0) > 1e-12) continue;
+                    if (is_int_[j]) lam = lam > 0 ? 1.0 : -1.0;
+                    const double cj = cost_of(j), ck = cost_of(k), d = ck - lam * cj;
+                    if (std::abs(d) <= 1e-9 * (1.0 + std::abs(ck) + std::abs(lam * cj))) {
+                        merge(j, k, lam);
+                        break;
+                    }
+                    if (fix_parallel(j, k, lam, d) || fix_parallel(k, j, 1.0 / lam, -d / lam)) break;
+                }
+            }
+            g = e;
+        }
+    }
+    /// a_k = lambda a_j (same rows, each entry within 1e-9 relative).
+    static bool parallel(const std::vector<entry>& cj, const std::vector<entry>& ck, double& lam) {
+        if (cj.size() != ck.size() || cj.empty()) return false;
+        lam = ck[0].val / cj[0].val;
+        for (std::size_t t = 0; t < cj.size(); ++t) {
+            if (cj[t].col != ck[t].col) return false;
+            if (std::abs(ck[t].val - lam * cj[t].val) > 1e-9 * std::max(1.0, std::abs(ck[t].val))) return false;
+        }
+        return true;
+    }
+    /// a_k = lam a_j, d = c_k - lam c_j != 0: the shift (x_j + lam t, x_k - t) improves the cost for t of
+    /// the sign of d; x_j unbounded that way: x_k at its lower bound (d > 0) or upper bound (d < 0).
+    bool fix_parallel(int j, int k, double lam, double d) {
+        const bool up_dir = (d > 0) == (lam > 0); // x_j moves up
+        if (up_dir ? up_[j] < lp::inf : lo_[j] > -lp::inf) return false;
+        const double v = d > 0 ? lo_[k] : up_[k];
+        if (!std::isfinite(v)) return false;
+        fix_column(k, v);
+        ++counts_.parallel_fixed;
+        return true;
+    }
+    void fix_column(int k, double v) {
+        lo_[k] = up_[k] = v;
+        ++counts_.bounds_tightened;
+        bound_changed(k);
+    }
+    /// Merges column k into j: x_j' = x_j + lam x_k, same coefficients and cost as x_j.
+    void merge(int j, int k, double lam) {
+        merges_.push_back({j, k, lam, lo_[j], up_[j], lo_[k], up_[k], is_int_[j] != 0});
+        const double nl = lam > 0 ? lo_[j] + lam * lo_[k] : lo_[j] + lam * up_[k];
+        const double nu = lam > 0 ? up_[j] + lam * up_[k] : up_[j] + lam * lo_[k];
+        lo_[j] = std::isfinite(nl) ? nl : -lp::inf;
+        up_[j] = std::isfinite(nu) ? nu : lp::inf;
+        col_alive_[k] = 0;
+        for (int i : col_rows_[k]) {
+            auto& r = rows_[i];
+            r.erase(std::remove_if(r.begin(), r.end(), [k](const entry& e) { return e.col == k; }), r.end());
+        }
+        col_rows_[k].clear();
+        ++counts_.parallel_merged;
+        ++counts_.columns_removed;
+        bound_changed(j);
+    }
+
+    // ------------------------------------------------------ dominated columns
+    /// x_j dominates x_k in direction s (+1 or -1) when the shift (x_j + s t, x_k - s t), t >= 0, keeps
+    /// every row and does not raise the cost: s (a_ij - a_ik) <= 0 on each finite <= side, >= 0 on each
+    /// finite >= side (so equal in equality and ranged rows), s (c_j - c_k) <= 0; and t may be any value
+    /// x_k takes (x_k integer, or both continuous). If x_j is unbounded in direction s, x_k is fixed at
+    /// its lower (s = +1) or upper (s = -1) bound: any point moves there, feasible and no worse (docs/mip.md).
+    void dominated_columns() {
+        const auto cols = column_entries();
+        std::int64_t nnz = 0;
+        for (const auto& c : cols) nnz += static_cast<std::int64_t>(c.size());
+        std::int64_t work = 0;
+        const std::int64_t limit = 200000 + 50 * nnz;
+        std::vector<double> aj(m_, 0.0);
+        std::vector<int> stamp_j(m_, -1), stamp_k(m_, -1), seen(n_, -1);
+        int stamp = 0, kstamp = 0;
+        for (int j = 0; j < n_ && work < limit; ++j) {
+            if (!col_alive_[j] || cols[j].empty()) continue;
+            for (const double s : {1.0, -1.0}) {
+                if (s > 0 ? up_[j] < lp::inf : lo_[j] > -lp::inf) continue;
+                ++stamp;
+                for (const entry& e : cols[j]) {
+                    aj[e.col] = e.val;
+                    stamp_j[e.col] = stamp;
+                }
+                seen[j] = stamp;
+                std::vector<int> ks;
+                for (const entry& re : cols[j]) {
+                    if (work >= limit) break;
+                    ks.clear();
+                    for (const entry& ke : rows_[re.col])
+                        if (seen[ke.col] != stamp) {
+                            seen[ke.col] = stamp;
+                            ks.push_back(ke.col);
+                        }
+                    for (const int k : ks) { // (a fixing changes the rows)
+                        if (!col_alive_[k] || !col_alive_[j] || lo_[k] == up_[k]) continue;
+                        if (!is_int_[k] && is_int_[j]) continue; // the shift t must be a value x_k can move by
+                        const double v = s > 0 ? lo_[k] : up_[k];
+                        if (!std::isfinite(v)) continue;
+                        if (s * (cost_of(j) - cost_of(k)) > 0) continue;
+                        work += static_cast<std::int64_t>(cols[k].size() + cols[j].size());
+                        if (!dominates(cols[j], cols[k], aj, stamp_j, stamp, stamp_k, ++kstamp, s)) continue;
+                        fix_column(k, v);
+                        ++counts_.dominated_fixed;
+                    }
+                    work += static_cast<std::int64_t>(rows_[re.col].size());
+                }
+            }
+        }
+    }
+    /// The row conditions of dominated_columns (aj/stamp_j: column j's entries by row).
+    bool dominates(const std::vector<entry>& cj, const std::vector<entry>& ck, const std::vector<double>& aj,
+                   const std::vector<int>& stamp_j, int jstamp, std::vector<int>& stamp_k, int kstamp, double s) const {
+        const auto ok = [&](int i, double diff) { // diff = s (a_ij - a_ik)
+            const double tol = 1e-12 * (1.0 + std::abs(diff));
+            if (rup_[i] < lp::inf && diff > tol) return false;
+            if (rlo_[i] > -lp::inf && diff < -tol) return false;
+            return true;
+        };
+        // (entries are (row, value) here)
+        for (const entry& e : ck) stamp_k[e.col] = kstamp;
+        for (const entry& e : ck) {
+            const double a = stamp_j[e.col] == jstamp ? aj[e.col] : 0.0;
+            if (!ok(e.col, s * (a - e.val))) return false;
+        }
+        for (const entry& e : cj)
+            if (stamp_k[e.col] != kstamp && !ok(e.col, s * e.val)) return false;
+        return true;
+    }
+
+    // ------------------------------------------------------- implied integers
+    /// Continuous reduced column j in an equality row sum a_k x_k = b whose other columns are integer with
+    /// a_k / a_j and b / a_j integers: x_j = b / a_j - sum (a_k / a_j) x_k is an integer.
+    void find_implied_integers(const std::vector<int>& new_col) {
+        implied_int_.assign(kept_cols_.size(), 0);
+        const auto integral = [](double v) { return std::abs(v - std::round(v)) <= 1e-9 * std::max(1.0, std::abs(v)); };
+        for (int i = 0; i < m_; ++i) {
+            if (!row_alive_[i] || rows_[i].empty() || rlo_[i] != rup_[i] || !std::isfinite(rlo_[i])) continue;
+            int cont = -1, nc = 0;
+            for (const entry& e : rows_[i])
+                if (!is_int_[e.col]) {
+                    cont = e.col;
+                    ++nc;
+                }
+            if (nc != 1) continue;
+            const double aj = [&] {
+                for (const entry& e : rows_[i])
+                    if (e.col == cont) return e.val;
+                return 0.0;
+            }();
+            if (!integral(rlo_[i] / aj)) continue;
+            bool all = true;
+            for (const entry& e : rows_[i])
+                if (e.col != cont && !integral(e.val / aj)) all = false;
+            if (!all) continue;
+            const int r = new_col[cont];
+            if (r >= 0 && !implied_int_[r]) {
+                implied_int_[r] = 1;
+                ++counts_.implied_integers;
+            }
+        }
+    }
+
     // ------------------------------------------------------------------ build
     void build() {
         for (int j = 0; j < n_; ++j)
@@ -625,6 +894,8 @@ private:
             ++nr;
         }
         red_.matrix = lp::csc_matrix::from_triplets(nr, static_cast<int>(kept_cols_.size()), std::move(t));
+        implied_int_.assign(kept_cols_.size(), 0);
+        if (set_.implied_integers) find_implied_integers(new_col);
     }
 
     const lp::lp_problem* orig_;
@@ -645,6 +916,9 @@ private:
     presolve_counts counts_;
     lp::lp_problem red_;
     std::vector<int> kept_cols_;
+    std::vector<merge_record> merges_;
+    std::vector<char> implied_int_;
+    double sense_ = 1.0; ///< the costs as a minimization: -1 for a maximization
 };
 
 } // namespace scanplan::mip
