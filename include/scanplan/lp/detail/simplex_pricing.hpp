@@ -52,16 +52,23 @@ inline int dse_price(const simplex_state& st) {
 }
 
 /// Dual steepest-edge weights after the pivot on row r (rho = e_r^T B^{-1},
-/// alpha = B^{-1} a_q, both of the basis before the change).
+/// alpha = B^{-1} a_q, both of the basis before the change): Forrest and Goldfarb's
+/// update w_i' = w_i - 2 (alpha_i / alpha_r) tau_i + (alpha_i / alpha_r)^2 w_r, tau = B^{-1} rho.
+/// Its floor is the exact lower bound (alpha_i / alpha_r)^2 / ||a_p||^2 (a_p the leaving
+/// column: the new row i of B^{-1} times a_p is -alpha_i / alpha_r, then Cauchy-Schwarz);
+/// without the division by ||a_p||^2 the floor overstates the weights whenever a long
+/// structural column leaves, and the pricing then follows wrong norms (fit2p took 8x the pivots).
 inline void dse_update(simplex_state& st, int r, const vec& rho, const vec& alpha) {
     vec tau = rho;
     st.factor.ftran(tau);
     const double wr = rho.squaredNorm();
     const double ar = alpha[r];
+    const double leaving_norm2 = st.column_squared_norm(st.head[r]);
     for (int i = 0; i < st.m; ++i) {
         if (i == r || alpha[i] == 0.0) continue;
         const double ratio = alpha[i] / ar;
-        st.dse[i] = std::max({st.dse[i] - 2.0 * ratio * tau[i] + ratio * ratio * wr, ratio * ratio, min_weight});
+        st.dse[i] = std::max({st.dse[i] - 2.0 * ratio * tau[i] + ratio * ratio * wr, ratio * ratio / leaving_norm2,
+                              min_weight});
     }
     st.dse[r] = std::max(wr / (ar * ar), min_weight);
 }

@@ -71,6 +71,13 @@ struct simplex_state {
         }
         for (auto [i, a] : col[j]) v[i] += scale * a;
     }
+    /// ||a_j||^2 of the column of variable j (1 for a logical).
+    double column_squared_norm(int j) const {
+        if (j >= n) return 1.0;
+        double s = 0.0;
+        for (auto [i, a] : col[j]) s += a * a;
+        return s;
+    }
     vec column(int j) const {
         vec v = vec::Zero(m);
         add_column_to(j, 1.0, v);
