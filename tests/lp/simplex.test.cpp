@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <random>
 
 using namespace scanplan;
@@ -287,4 +288,105 @@ TEST_CASE("basis factor: singleton columns peeled off, solves checked against a 
         }
     }
     CHECK(tested >= 15);
+}
+
+namespace {
+
+/// A random LP whose slack basis is dual feasible and primal infeasible (costs >= 0, columns
+/// at 0, rows >= a positive right-hand side), with a few long columns, so that the dual
+/// simplex starts at once and long structural columns enter and leave the basis.
+lp::lp_problem dual_start_lp(std::mt19937& rng, int m, int n) {
+    std::uniform_real_distribution<double> u(0.1, 3.0);
+    std::uniform_int_distribution<int> pct(0, 99);
+    lp::lp_problem p;
+    for (int j = 0; j < n; ++j) p.add_column(u(rng), 0.0, pct(rng) < 30 ? u(rng) : inf);
+    std::vector<lp::triplet> t;
+    for (int i = 0; i < m; ++i)
+        for (int j = 0; j < n; ++j) {
+            const int density = j % 4 == 0 ? 80 : 25;
+            if (pct(rng) < density) t.push_back({i, j, pct(rng) < 20 ? -u(rng) : u(rng)});
+        }
+    p.row_lower.assign(m, 0.0);
+    p.row_upper.assign(m, inf);
+    p.row_names.assign(m, "");
+    for (int i = 0; i < m; ++i) p.row_lower[i] = u(rng);
+    p.matrix = lp::csc_matrix::from_triplets(m, n, std::move(t));
+    return p;
+}
+
+} // namespace
+
+TEST_CASE("dual steepest-edge weights equal the squared norms of the rows of the basis inverse") {
+    // Forrest and Goldfarb's update is exact; its floor must never lift a weight above the
+    // true ||e_i^T B^{-1}||^2 (a floor without the leaving column's norm did, for long columns).
+    std::mt19937 rng(7);
+    int checked = 0, structural_left = 0;
+    for (int trial = 0; trial < 30; ++trial) {
+        const lp::lp_problem p = dual_start_lp(rng, 12, 24);
+        for (int k = 1; k <= 30; ++k) {
+            lp::simplex_options opt;
+            opt.lim.iteration_limit = k;
+            opt.dual_phase1 = false;
+            opt.perturb_dual = false;
+            lp::simplex_solver s(p, opt);
+            const termination t = s.solve();
+            const auto& st = s.internal_state();
+            if (st.stats.dual_iterations != k || t != termination::iteration_limit) break;
+            for (int i = 0; i < st.m; ++i) {
+                const double truth = lp::detail::btran_unit(st, i).squaredNorm();
+                CAPTURE(trial);
+                CAPTURE(k);
+                CAPTURE(i);
+                CHECK(std::abs(st.dse[i] - truth) <= 1e-7 * (1.0 + truth));
+                ++checked;
+            }
+            int structurals_basic = 0;
+            for (int i = 0; i < st.m; ++i) structurals_basic += st.head[i] < st.n;
+            if (structurals_basic < k) ++structural_left; // some structural has left again
+        }
+    }
+    CHECK(checked > 1000);
+    CHECK(structural_left > 0); // the case the floor got wrong was exercised
+}
+
+TEST_CASE("the dual phase 1 (auxiliary problem) gives the primal simplex's optimum on dual infeasible starts") {
+    // Negative costs on columns without an upper bound make the slack basis dual infeasible
+    // (bound flips cannot repair it); the automatic solve then runs the dual phase 1.
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-2.0, 3.0);
+    int phase1_runs = 0, optimal = 0;
+    for (int trial = 0; trial < 300; ++trial) {
+        lp::lp_problem p = dual_start_lp(rng, 3 + trial % 8, 4 + trial % 11);
+        for (int j = 0; j < p.num_cols(); ++j) {
+            p.cost[j] = u(rng);
+            if (trial % 3 == 0 && j % 5 == 1) p.col_lower[j] = -inf; // free and upper-only columns too
+            if (trial % 3 == 1 && j % 5 == 2) p.col_lower[j] = -inf, p.col_upper[j] = 2.0;
+        }
+        for (int i = 0; i < p.num_rows(); ++i)
+            if (trial % 4 == 0 && i % 3 == 0) p.row_upper[i] = p.row_lower[i] + 5.0; // ranged rows
+        // Rows keep most of these bounded: a budget row over every column, and a ranged
+        // singleton row on each column without a lower bound (a row, so the column stays free).
+        std::vector<int> all(static_cast<std::size_t>(p.num_cols()));
+        std::iota(all.begin(), all.end(), 0);
+        p.add_row(-inf, 40.0, all, std::vector<double>(all.size(), 1.0));
+        for (int j = 0; j < p.num_cols(); ++j)
+            if (!std::isfinite(p.col_lower[j])) {
+                const int col[] = {j};
+                const double one[] = {1.0};
+                p.add_row(-10.0, 10.0, col, one);
+            }
+        lp::simplex_options primal_only;
+        primal_only.algorithm = lp::simplex_algorithm::primal;
+        lp::simplex_solver ref(p, primal_only), s(p);
+        const termination want = ref.solve(), got = s.solve();
+        CAPTURE(trial);
+        REQUIRE(got == want);
+        phase1_runs += s.statistics().dual_phase1_runs > 0;
+        if (got != termination::optimal) continue;
+        ++optimal;
+        CHECK(rel_error(s.objective(), ref.objective()) <= 1e-7);
+        check_kkt(p, s, 1e-6);
+    }
+    CHECK(phase1_runs > 100);
+    CHECK(optimal > 100);
 }

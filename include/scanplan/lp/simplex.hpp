@@ -389,6 +389,10 @@ public:
         return v;
     }
 
+    /// The internal state (scaled problem, basis, pricing weights, factor): for tests and
+    /// diagnostics that check the simplex's invariants; not an interface to build on.
+    const detail::simplex_state& internal_state() const { return st_; }
+
 private:
     using vec = detail::vec;
 

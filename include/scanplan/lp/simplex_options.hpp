@@ -21,6 +21,8 @@ struct simplex_options {
     bool scale = true;
     int refactor_interval = 100; ///< basis updates between fresh LU factorizations
     int stall_before_perturbation = 30; ///< degenerate primal steps in a row before costs are perturbed
+    bool dual_phase1 = true;   ///< automatic: a dual infeasible start goes through the dual phase 1 (auxiliary problem) first
+    bool perturb_dual = true;  ///< the dual simplex perturbs costs after stall_before_perturbation degenerate pivots
     unsigned seed = 20240611u;           ///< seed of the cost perturbation (same seed, same pivots)
 };
 
@@ -29,6 +31,8 @@ struct simplex_statistics {
     std::int64_t primal_iterations = 0;
     std::int64_t dual_iterations = 0;
     std::int64_t bound_flips = 0;
+    std::int64_t dual_fallbacks = 0;   ///< dual simplex runs ended in numerical trouble, the primal simplex went on
+    std::int64_t dual_phase1_runs = 0; ///< runs of the dual phase 1 (auxiliary problem) of the last solve()
     std::int64_t factorizations = 0;
     std::int64_t basis_repairs = 0;
     std::int64_t unscaled_cleanups = 0; ///< optima re-solved with tighter tolerances after the unscaled check failed

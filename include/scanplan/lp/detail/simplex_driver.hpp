@@ -155,6 +155,7 @@ inline termination dual_simplex(simplex_state& st, const budget& time) {
     bool verified = false;
     std::vector<dual_candidate> cands;
     pivot_row_work w(st);
+    int degenerate_run = 0;
     for (;;) {
         if (auto t = st.limit_reached(time); t != termination::not_solved) return t;
         if (st.factor.updates() >= st.opt.refactor_interval) {
@@ -200,6 +201,12 @@ inline termination dual_simplex(simplex_state& st, const budget& time) {
             continue;
         }
         verified = false;
+        degenerate_run = choice.q_ratio == 0.0 ? degenerate_run + 1 : 0;
+        if (st.opt.perturb_dual && !st.perturbed && degenerate_run > st.opt.stall_before_perturbation) {
+            perturb_costs_dual(st);
+            degenerate_run = 0;
+            continue; // the ratio test again, on the perturbed reduced costs
+        }
         apply_bound_flips(st, cands, choice.flips_end);
         // Primal step: the leaving variable goes to its violated bound.
         const double bound = to_lower ? st.lo[leaving] : st.up[leaving];
@@ -222,6 +229,47 @@ inline termination dual_simplex(simplex_state& st, const budget& time) {
         st.x[leaving] = bound;
         replace_basic(st, r, q, alpha);
     }
+}
+
+// ---- dual phase 1: the auxiliary problem ------------------------------------------
+/// Looks for a dual feasible basis by the dual simplex on the auxiliary problem of
+/// Koberstein (2005, "The dual simplex method, techniques for a fast and stable
+/// implementation", sec. 4.1.4, the "subproblem approach"; also Fourer 1994): every
+/// bound replaced by a box around 0 (free [-1, 1], only a lower bound [0, 1], only an
+/// upper one [-1, 0], boxed and fixed [0, 0]), the costs kept. Every basis of it is dual
+/// feasible after bound flips, x = 0 is feasible, so the dual simplex ends optimal; its
+/// optimum minimizes the original's total dual infeasibility over the bases reached, and
+/// at zero the basis is dual feasible for the original problem. The original bounds come
+/// back in every case, each nonbasic on the bound its reduced cost prefers; the caller
+/// checks dual feasibility (the primal simplex takes over when it is not).
+inline termination dual_phase1(simplex_state& st, const budget& time) {
+    const std::vector<double> lo = st.lo, up = st.up;
+    for (int j = 0; j < st.n + st.m; ++j) {
+        const bool has_lo = std::isfinite(lo[j]), has_up = std::isfinite(up[j]);
+        st.lo[j] = has_lo ? 0.0 : -1.0;
+        st.up[j] = has_up ? 0.0 : 1.0;
+        if (has_lo && !has_up) st.up[j] = 1.0;
+        if (has_up && !has_lo) st.lo[j] = -1.0;
+        if (has_lo && has_up) st.lo[j] = st.up[j] = 0.0;
+    }
+    for (int j = 0; j < st.n + st.m; ++j)
+        if (st.stat[j] != basis_status::basic) st.place_nonbasic(j, st.d[j] < 0 ? basis_status::at_upper : basis_status::at_lower);
+    compute_primal(st);
+    // The dual simplex ends on primal feasibility of the auxiliary problem; its updated reduced
+    // costs may have drifted, and it may have perturbed the costs: what is left dual
+    // infeasible after the bounds come back goes to the primal simplex (the driver).
+    const termination t = dual_simplex(st, time);
+    st.lo = lo;
+    st.up = up;
+    for (int j = 0; j < st.n + st.m; ++j) {
+        if (st.stat[j] == basis_status::basic) continue;
+        const double dj = st.d[j], dtol = st.opt.tol.dual_feasibility;
+        basis_status want = dj < 0 ? basis_status::at_upper : basis_status::at_lower;
+        if (std::abs(dj) <= dtol && st.stat[j] == basis_status::at_upper) want = basis_status::at_upper;
+        st.place_nonbasic(j, want);
+    }
+    compute_primal(st);
+    return t;
 }
 
 // ---- unscaled check -----------------------------------------------------------
@@ -267,6 +315,8 @@ inline constexpr double tightest_tolerance = 1e-11; ///< scaled tolerances never
 /// The caller restores the tolerances.
 inline termination run_simplex(simplex_state& st, const budget& time) {
     int tightenings = 0;
+    bool dual_phase1_tried = false; // once per solve: the primal simplex takes what it leaves
+    bool dual_failed = false;       // the dual simplex ended in numerical trouble: primal from then on
     for (int j = 0; j < st.n + st.m; ++j) // crossed bounds: infeasible before any pivot
         if (st.lo[j] > st.up[j] + st.opt.tol.primal_feasibility) return termination::infeasible;
     ensure_factor(st);
@@ -295,11 +345,32 @@ inline termination run_simplex(simplex_state& st, const budget& time) {
             pf = st.primal_feasible();
             df = st.dual_feasible();
         }
+        if (!df && st.opt.algorithm != simplex_algorithm::primal && st.opt.dual_phase1 && !dual_phase1_tried) {
+            dual_phase1_tried = true;
+            ++st.stats.dual_phase1_runs;
+            const termination t1 = dual_phase1(st, time);
+            if (is_limit(t1)) {
+                compute_duals(st, st.work_cost);
+                return t1;
+            }
+            compute_duals(st, st.work_cost);
+            pf = st.primal_feasible();
+            df = st.dual_feasible();
+            if (pf && df) continue; // the round's checks (unscaled, perturbation) decide
+        }
         termination t;
-        if (df && !pf && st.opt.algorithm != simplex_algorithm::primal)
+        if (df && !pf && st.opt.algorithm != simplex_algorithm::primal && !dual_failed) {
             t = dual_simplex(st, time);
-        else
+            if (t == termination::numerical_error) { // the primal simplex goes on from a fresh factor
+                dual_failed = true;
+                ++st.stats.dual_fallbacks;
+                refactor(st);
+                compute_primal(st);
+                continue;
+            }
+        } else {
             t = primal_simplex(st, time);
+        }
         if (t != termination::optimal) {
             if (t == termination::infeasible || t == termination::unbounded || is_limit(t)) compute_duals(st, st.work_cost);
             return t;

@@ -12,7 +12,8 @@
 
 namespace scanplan::lp::detail {
 
-inline constexpr double perturbation = 1e-7; ///< relative size of the cost perturbation
+inline constexpr double perturbation = 1e-7; ///< relative size of the primal simplex's cost perturbation
+inline constexpr double dual_perturbation = 1e-6; ///< relative size of the dual simplex's (10x the dual feasibility tolerance: smaller ones vanish in the Harris test)
 
 /// Moves boxed nonbasic variables to the bound their reduced cost prefers;
 /// returns true if any moved (the primal values then need recomputing).
@@ -62,6 +63,26 @@ inline void perturb_costs(simplex_state& st) {
         case basis_status::at_lower: st.work_cost[j] += mag; break;
         case basis_status::at_upper: st.work_cost[j] -= mag; break;
         case basis_status::basic: st.work_cost[j] += (u(rng) < 0.75 ? mag : -mag); break;
+        default: break;
+        }
+    }
+}
+
+/// The dual simplex's perturbation against dual degeneracy: the cost of every nonbasic
+/// structural is moved away from entering (up at its lower bound, down at its upper one) by
+/// a random relative amount, and its reduced cost with it; basic costs, and so the duals,
+/// stay. A dual feasible basis stays dual feasible; ties among the ratio test's
+/// breakpoints break. The driver removes it at the end, as the primal one.
+inline void perturb_costs_dual(simplex_state& st) {
+    st.perturbed = true;
+    std::mt19937 rng(st.opt.seed + static_cast<unsigned>(st.stats.iterations));
+    std::uniform_real_distribution<double> u(0.5, 1.0);
+    for (int j = 0; j < st.n; ++j) {
+        if (st.is_fixed(j)) continue;
+        const double mag = dual_perturbation * (1.0 + std::abs(st.cost[j])) * u(rng);
+        switch (st.stat[j]) {
+        case basis_status::at_lower: st.work_cost[j] += mag, st.d[j] += mag; break;
+        case basis_status::at_upper: st.work_cost[j] -= mag, st.d[j] -= mag; break;
         default: break;
         }
     }
