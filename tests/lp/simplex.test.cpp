@@ -377,7 +377,10 @@ TEST_CASE("the dual phase 1 (auxiliary problem) gives the primal simplex's optim
             }
         lp::simplex_options primal_only;
         primal_only.algorithm = lp::simplex_algorithm::primal;
-        lp::simplex_solver ref(p, primal_only), s(p);
+        lp::simplex_options with_phase1;
+        with_phase1.dual_phase1 = true;
+        with_phase1.perturb_dual = trial % 2 == 0;
+        lp::simplex_solver ref(p, primal_only), s(p, with_phase1);
         const termination want = ref.solve(), got = s.solve();
         CAPTURE(trial);
         REQUIRE(got == want);

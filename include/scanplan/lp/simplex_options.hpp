@@ -21,8 +21,10 @@ struct simplex_options {
     bool scale = true;
     int refactor_interval = 100; ///< basis updates between fresh LU factorizations
     int stall_before_perturbation = 30; ///< degenerate primal steps in a row before costs are perturbed
-    bool dual_phase1 = true;   ///< automatic: a dual infeasible start goes through the dual phase 1 (auxiliary problem) first
-    bool perturb_dual = true;  ///< the dual simplex perturbs costs after stall_before_perturbation degenerate pivots
+    /// automatic: a dual infeasible start goes through the dual phase 1 (auxiliary problem) first.
+    /// Off by default: on Netlib it halves some solves and slows others 10x (docs/lp-engine.md).
+    bool dual_phase1 = false;
+    bool perturb_dual = false; ///< the dual simplex perturbs costs after stall_before_perturbation degenerate pivots (off: as dual_phase1)
     unsigned seed = 20240611u;           ///< seed of the cost perturbation (same seed, same pivots)
 };
 

@@ -371,6 +371,15 @@ inline termination run_simplex(simplex_state& st, const budget& time) {
         } else {
             t = primal_simplex(st, time);
         }
+        if (t == termination::unbounded && st.perturbed) {
+            // Perturbed costs can tilt a ray of optimal points into a descent ray: check the
+            // claim with the true costs.
+            st.perturbed = false;
+            st.work_cost = st.cost;
+            refactor(st);
+            compute_primal(st);
+            continue;
+        }
         if (t != termination::optimal) {
             if (t == termination::infeasible || t == termination::unbounded || is_limit(t)) compute_duals(st, st.work_cost);
             return t;
