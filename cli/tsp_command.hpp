@@ -19,14 +19,16 @@
 namespace scanplan::cli {
 
 inline constexpr const char* tsp_usage =
-    "usage: scanplan tsp FILE.tsp [--time-limit S] [--json] [--quiet]\n"
+    "usage: scanplan tsp FILE.tsp [--time-limit S] [--json] [--quiet] [--[no-]lin-kernighan] [--[no-]combs]\n"
     "  Solves a symmetric TSPLIB instance (EUC_2D, CEIL_2D, ATT, GEO, EXPLICIT) to proven optimality.\n"
     "  --time-limit S  stop after S seconds with the best tour so far (status time_limit)\n"
     "  --json          print {status, length, tour (0-based), bound, nodes, time_s}\n"
-    "  --quiet         no progress log\n";
+    "  --quiet         no progress log\n"
+    "  --lin-kernighan, --no-lin-kernighan  start tour by Chained Lin-Kernighan, or by iterated 2-opt + Or-opt\n"
+    "  --combs, --no-combs  separate block combs in the branch-and-cut, or not\n";
 
 inline int tsp_command(int argc, char** argv, const std::atomic<bool>& stop) {
-    args a(argc, argv, 2, {"--time-limit"}, {"--json", "--quiet", "--help"});
+    args a(argc, argv, 2, {"--time-limit"}, {"--json", "--quiet", "--help", "--lin-kernighan", "--no-lin-kernighan", "--combs", "--no-combs"});
     if (a.has("--help")) {
         std::cout << tsp_usage;
         return exit_ok;
@@ -35,6 +37,10 @@ inline int tsp_command(int argc, char** argv, const std::atomic<bool>& stop) {
     const io::tsp_instance inst = io::read_tsplib(a.positional()[0]);
     graph::tsp_options opt;
     opt.lim.time = budget::after_seconds(a.number("--time-limit", std::numeric_limits<double>::infinity(), true), &stop);
+    if (a.has("--lin-kernighan")) opt.lin_kernighan = true;
+    if (a.has("--no-lin-kernighan")) opt.lin_kernighan = false;
+    if (a.has("--combs")) opt.combs = true;
+    if (a.has("--no-combs")) opt.combs = false;
     const bool json = a.has("--json");
     if (!a.has("--quiet"))
         opt.log.sink = [json](std::string_view line) { (json ? std::cerr : std::cout) << line << std::endl; };
@@ -60,6 +66,7 @@ inline int tsp_command(int argc, char** argv, const std::atomic<bool>& stop) {
         j["nodes"] = r.nodes;
         j["root_bound"] = r.root_bound;
         j["core_edges"] = r.core_edges;
+        j["start_length"] = r.start_length;
         j["time_s"] = r.seconds;
         std::cout << j.dump() << "\n";
     } else {

@@ -16,6 +16,8 @@
 #include "../model/solve.hpp"
 #include "../model/var.hpp"
 #include "blossom_separator.hpp"
+#include "comb_separator.hpp"
+#include "lin_kernighan.hpp"
 #include "subtour_separator.hpp"
 #include "tour_heuristics.hpp"
 
@@ -41,6 +43,8 @@ struct tsp_options {
     double early_join_share = 1.0; ///< edges that could improve the start tour join the core before the search when at most this share of it (0: never)
     int price_batch = 200;     ///< most edges added per pricing round
     bool blossoms = true;      ///< separate 2-matching (blossom) inequalities in the branch-and-cut
+    bool combs = false;        ///< separate block combs (comb_separator) in the branch-and-cut
+    bool lin_kernighan = false; ///< start tour by Chained Lin-Kernighan instead of iterated 2-opt + Or-opt
     mip::mip_options mip{};    ///< branch-and-cut settings (limits are taken from lim)
 };
 
@@ -56,6 +60,7 @@ struct tsp_result {
     int passes = 0;            ///< branch-and-cut passes (another after each failed optimality check)
     int cuts = 0;              ///< subtour cuts found at the root
     double root_bound = 0.0;   ///< subtour LP bound
+    double start_length = 0.0; ///< length of the heuristic start tour
     double seconds = 0.0;
 };
 
@@ -135,12 +140,16 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
     {
         const double heuristic_s = opt.lim.time.has_deadline() ? opt.heuristic_time_share * opt.lim.time.remaining_s() : lp::inf;
         auto stop = [&] { return opt.lim.time.stop_requested() || clock.elapsed_s() >= heuristic_s; };
-        best_len = iterated_local_search(best_tour, d, opt.kicks_per_city * n, opt.mip.seed, stop, opt.good_tour_share,
-                                         [&](const std::vector<int>& t) {
-                                             for (std::size_t k = 0; k < t.size(); ++k)
-                                                 core_set.insert(key(t[k], t[(k + 1) % t.size()]));
-                                         });
-        opt.log(log_level::info, "tsp: start tour " + std::to_string(best_len) + " by iterated local search (" +
+        auto collect = [&](const std::vector<int>& t) {
+            for (std::size_t k = 0; k < t.size(); ++k) core_set.insert(key(t[k], t[(k + 1) % t.size()]));
+        };
+        if (opt.lin_kernighan)
+            best_len = chained_lin_kernighan(best_tour, d, opt.kicks_per_city * n, opt.mip.seed, stop, opt.good_tour_share, collect);
+        else
+            best_len = iterated_local_search(best_tour, d, opt.kicks_per_city * n, opt.mip.seed, stop, opt.good_tour_share, collect);
+        res.start_length = best_len;
+        opt.log(log_level::info, "tsp: start tour " + std::to_string(best_len) + " by " +
+                                     (opt.lin_kernighan ? "chained Lin-Kernighan (" : "iterated local search (") +
                                      std::to_string(opt.kicks_per_city * n) + " kicks at most, " +
                                      std::to_string(clock.elapsed_s()) + " s)");
     }
@@ -280,6 +289,8 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
         so.add_separator(sep);
         blossom_separator blossoms(n, core, detail::column_offset(x));
         if (opt.blossoms) so.add_separator(blossoms);
+        comb_separator combs(n, core, detail::column_offset(x));
+        if (opt.combs) so.add_separator(combs);
         // MIP start: the heuristic tour (all its edges are in the core); the other edges start at 0.
         for (int k = 0; k < n; ++k) m.set_start(edge_var.at(key(best_tour[k], best_tour[(k + 1) % n])), 1.0);
         const solution s = solve(m, so);
