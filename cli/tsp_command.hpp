@@ -67,6 +67,8 @@ inline int tsp_command(int argc, char** argv, const std::atomic<bool>& stop) {
         j["root_bound"] = r.root_bound;
         j["core_edges"] = r.core_edges;
         j["start_length"] = r.start_length;
+        j["cut_root_bound"] = r.cut_root_bound;
+        j["combs"] = r.combs;
         j["time_s"] = r.seconds;
         std::cout << j.dump() << "\n";
     } else {

@@ -61,6 +61,8 @@ struct tsp_result {
     int cuts = 0;              ///< subtour cuts found at the root
     double root_bound = 0.0;   ///< subtour LP bound
     double start_length = 0.0; ///< length of the heuristic start tour
+    double cut_root_bound = 0.0; ///< root bound of the (last) branch-and-cut, with its blossom/comb cuts
+    long long combs = 0;       ///< comb cuts emitted by comb_separator (all passes)
     double seconds = 0.0;
 };
 
@@ -295,6 +297,8 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
         for (int k = 0; k < n; ++k) m.set_start(edge_var.at(key(best_tour[k], best_tour[(k + 1) % n])), 1.0);
         const solution s = solve(m, so);
         ++res.passes;
+        res.cut_root_bound = s.root_bound();
+        res.combs += combs.stats().combs;
         const termination t = s.status();
         res.nodes += s.nodes();
         if (s.has_values()) {
