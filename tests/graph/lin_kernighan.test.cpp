@@ -1,8 +1,10 @@
 // Tests of graph/lin_kernighan.hpp: Chained LK gives a permutation whose length is recomputed
-// exactly, never longer than its start and never below the optimum (TSPLIB optima, Held-Karp).
+// exactly, never longer than its start and never below the optimum (TSPLIB optima, Held-Karp);
+// solve_tsp with it (and with block combs) proves TSPLIB optima.
 #include <doctest/doctest.h>
 
 #include <scanplan/graph/lin_kernighan.hpp>
+#include <scanplan/graph/tsp.hpp>
 #include <scanplan/io/tsplib.hpp>
 
 #include "../support/known_answers.hpp"
@@ -135,4 +137,27 @@ TEST_CASE("Chained LK on random Euclidean instances of 8-10 cities: never below 
         }
     // Thirty kicks on at most ten cities find the optimum nearly always.
     CHECK(reached >= total - 2);
+}
+
+TEST_CASE("solve_tsp with the Chained LK start tour (and with block combs) proves the TSPLIB optima") {
+    const auto optima = test::known_optima("tsplib/");
+    for (const std::string name : {"berlin52", "kroA100", "ch130"})
+        for (int combs = 0; combs < 2; ++combs) {
+            CAPTURE(name);
+            CAPTURE(combs);
+            const std::string file = "tsplib/" + name + ".tsp";
+            const io::tsp_instance inst = io::read_tsplib(test::data_path(file));
+            const auto d = [&inst](int i, int j) { return static_cast<double>(inst.distance(i, j)); };
+            graph::tsp_options opt;
+            opt.lin_kernighan = true;
+            opt.combs = combs == 1;
+            const graph::tsp_result r = graph::solve_tsp(inst.dimension, d, opt);
+            REQUIRE(r.status == termination::optimal);
+            REQUIRE(is_permutation_of_n(r.tour, inst.dimension));
+            CHECK(inst.tour_length(r.tour) == static_cast<long long>(optima.at(file)));
+            CHECK(r.bound == doctest::Approx(optima.at(file)));
+            CHECK(r.start_length >= optima.at(file));
+            CHECK(r.cut_root_bound <= optima.at(file) + 1e-6);
+            if (!opt.combs) CHECK(r.combs == 0);
+        }
 }
