@@ -25,10 +25,11 @@ inline constexpr const char* tsp_usage =
     "  --json          print {status, length, tour (0-based), bound, nodes, time_s}\n"
     "  --quiet         no progress log\n"
     "  --lin-kernighan, --no-lin-kernighan  start tour by Chained Lin-Kernighan, or by iterated 2-opt + Or-opt\n"
-    "  --combs, --no-combs  separate block combs in the branch-and-cut, or not\n";
+    "  --combs, --no-combs  separate block combs in the branch-and-cut, or not\n"
+    "  --comb-depth D  with --combs: only at nodes of depth <= D (default: every depth)\n";
 
 inline int tsp_command(int argc, char** argv, const std::atomic<bool>& stop) {
-    args a(argc, argv, 2, {"--time-limit"}, {"--json", "--quiet", "--help", "--lin-kernighan", "--no-lin-kernighan", "--combs", "--no-combs"});
+    args a(argc, argv, 2, {"--time-limit", "--comb-depth"}, {"--json", "--quiet", "--help", "--lin-kernighan", "--no-lin-kernighan", "--combs", "--no-combs"});
     if (a.has("--help")) {
         std::cout << tsp_usage;
         return exit_ok;
@@ -41,6 +42,7 @@ inline int tsp_command(int argc, char** argv, const std::atomic<bool>& stop) {
     if (a.has("--no-lin-kernighan")) opt.lin_kernighan = false;
     if (a.has("--combs")) opt.combs = true;
     if (a.has("--no-combs")) opt.combs = false;
+    opt.comb_max_depth = static_cast<int>(a.number("--comb-depth", -1.0, false));
     const bool json = a.has("--json");
     if (!a.has("--quiet"))
         opt.log.sink = [json](std::string_view line) { (json ? std::cerr : std::cout) << line << std::endl; };

@@ -218,3 +218,18 @@ TEST_CASE("every comb found at random degree-2 points holds for every tour (brut
     CHECK(cuts > 300);
     CHECK(grown > 50);
 }
+
+TEST_CASE("comb separator: set_max_depth(0) separates at the root only") {
+    const int n = 8;
+    std::vector<double> x(all_edges(n).size(), 0.0);
+    for (auto [u, v] : {std::pair{0, 1}, {1, 2}, {0, 2}, {3, 4}, {4, 5}, {3, 5}}) x[index_of(n, u, v)] = 0.5;
+    for (auto [u, v] : {std::pair{0, 6}, {6, 3}, {1, 7}, {7, 4}, {2, 5}}) x[index_of(n, u, v)] = 1.0;
+    graph::comb_separator sep(n, all_edges(n));
+    sep.set_max_depth(0);
+    mip::cut_sink deep, root;
+    sep.separate({x, false, 1}, deep);
+    CHECK(deep.empty());
+    sep.separate({x, false, 0}, root);
+    CHECK(!root.empty());
+    CHECK(sep.stats().calls == 1);
+}

@@ -80,14 +80,18 @@ public:
     comb_separator(int num_nodes, std::vector<std::pair<int, int>> edges, int column_offset = 0, tolerances tol = {})
         : n_(num_nodes), edges_(std::move(edges)), offset_(column_offset), tol_(tol) {}
 
+    /// Separate only at nodes of depth <= d (d < 0: everywhere, the default).
+    void set_max_depth(int d) { max_depth_ = d; }
+
     std::string name() const { return "comb"; }
     const statistics& stats() const { return stats_; }
     /// The combs of the cuts emitted by the last separate(), in order.
     const std::vector<comb>& last_combs() const { return last_; }
 
     void separate(const mip::separation_point& p, mip::cut_sink& sink) {
-        ++stats_.calls;
         last_.clear();
+        if (max_depth_ >= 0 && p.depth > max_depth_) return;
+        ++stats_.calls;
         const double zero = tol_.integrality;
         // Support adjacency.
         adj_.assign(n_, {});
@@ -283,6 +287,7 @@ private:
     int offset_;
     tolerances tol_;
     std::vector<std::vector<arc>> adj_;
+    int max_depth_ = -1;
     statistics stats_;
     std::vector<comb> last_;
 };

@@ -44,6 +44,7 @@ struct tsp_options {
     int price_batch = 200;     ///< most edges added per pricing round
     bool blossoms = true;      ///< separate 2-matching (blossom) inequalities in the branch-and-cut
     bool combs = false;        ///< separate block combs (comb_separator) in the branch-and-cut
+    int comb_max_depth = -1;   ///< combs only at nodes of at most this depth (< 0: everywhere)
     bool lin_kernighan = false; ///< start tour by Chained Lin-Kernighan instead of iterated 2-opt + Or-opt
     mip::mip_options mip{};    ///< branch-and-cut settings (limits are taken from lim)
 };
@@ -292,6 +293,7 @@ tsp_result solve_tsp(int n, const Distance& d, tsp_options opt = {}) {
         blossom_separator blossoms(n, core, detail::column_offset(x));
         if (opt.blossoms) so.add_separator(blossoms);
         comb_separator combs(n, core, detail::column_offset(x));
+        combs.set_max_depth(opt.comb_max_depth);
         if (opt.combs) so.add_separator(combs);
         // MIP start: the heuristic tour (all its edges are in the core); the other edges start at 0.
         for (int k = 0; k < n; ++k) m.set_start(edge_var.at(key(best_tour[k], best_tour[(k + 1) % n])), 1.0);
