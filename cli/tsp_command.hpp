@@ -25,8 +25,8 @@ inline constexpr const char* tsp_usage =
     "  --json          print {status, length, tour (0-based), bound, nodes, time_s}\n"
     "  --quiet         no progress log\n"
     "  --lin-kernighan, --no-lin-kernighan  start tour by Chained Lin-Kernighan, or by iterated 2-opt + Or-opt\n"
-    "  --combs, --no-combs  separate block combs in the branch-and-cut, or not\n"
-    "  --comb-depth D  with --combs: only at nodes of depth <= D (default: every depth)\n";
+    "  --combs, --no-combs  separate block combs in the branch-and-cut (default: at the root), or not\n"
+    "  --comb-depth D  combs only at nodes of depth <= D (default 0: the root; -1: every depth)\n";
 
 inline int tsp_command(int argc, char** argv, const std::atomic<bool>& stop) {
     args a(argc, argv, 2, {"--time-limit", "--comb-depth"}, {"--json", "--quiet", "--help", "--lin-kernighan", "--no-lin-kernighan", "--combs", "--no-combs"});
@@ -42,7 +42,7 @@ inline int tsp_command(int argc, char** argv, const std::atomic<bool>& stop) {
     if (a.has("--no-lin-kernighan")) opt.lin_kernighan = false;
     if (a.has("--combs")) opt.combs = true;
     if (a.has("--no-combs")) opt.combs = false;
-    opt.comb_max_depth = static_cast<int>(a.number("--comb-depth", -1.0, false));
+    opt.comb_max_depth = static_cast<int>(a.number("--comb-depth", opt.comb_max_depth, false));
     const bool json = a.has("--json");
     if (!a.has("--quiet"))
         opt.log.sink = [json](std::string_view line) { (json ? std::cerr : std::cout) << line << std::endl; };

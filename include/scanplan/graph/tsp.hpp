@@ -43,8 +43,8 @@ struct tsp_options {
     double early_join_share = 1.0; ///< edges that could improve the start tour join the core before the search when at most this share of it (0: never)
     int price_batch = 200;     ///< most edges added per pricing round
     bool blossoms = true;      ///< separate 2-matching (blossom) inequalities in the branch-and-cut
-    bool combs = false;        ///< separate block combs (comb_separator) in the branch-and-cut
-    int comb_max_depth = -1;   ///< combs only at nodes of at most this depth (< 0: everywhere)
+    bool combs = true;         ///< separate block combs (comb_separator) in the branch-and-cut (at the root: comb_max_depth)
+    int comb_max_depth = 0;    ///< combs only at nodes of at most this depth (< 0: everywhere; 0, the default: the root, measured best on rd400, d493)
     bool lin_kernighan = false; ///< start tour by Chained Lin-Kernighan instead of iterated 2-opt + Or-opt
     mip::mip_options mip{};    ///< branch-and-cut settings (limits are taken from lim)
 };

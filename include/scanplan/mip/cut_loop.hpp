@@ -138,35 +138,34 @@ private:
         stats_.gomory += stats_.cuts - before;
         return added;
     }
-    int knapsack_round(Lp& lp, const std::vector<double>& x, int depth) {
+    /// Admits one family's cuts; counts them into `total`, and into `tree` below the root.
+    /// Returns the rows added and, through `admitted`, how many cuts were admitted.
+    int admit_family(Lp& lp, std::vector<cut> cuts, const std::vector<double>& x, int depth, std::int64_t& total,
+                     std::int64_t& tree, std::int64_t* admitted = nullptr) {
         cut_sink sink;
-        for (auto& c : knapsacks_.separate(x, opt_.knapsack_per_round)) sink.add(std::move(c));
+        for (auto& c : cuts) sink.add(std::move(c));
         const std::int64_t before = stats_.cuts;
         const int added = admit(lp, sink, x, false);
-        stats_.knapsack_covers += stats_.cuts - before;
-        if (depth > 0) stats_.knapsack_tree += stats_.cuts - before;
+        const std::int64_t n = stats_.cuts - before;
+        total += n;
+        if (depth > 0) tree += n;
+        if (admitted) *admitted = n;
         return added;
+    }
+    int knapsack_round(Lp& lp, const std::vector<double>& x, int depth) {
+        return admit_family(lp, knapsacks_.separate(x, opt_.knapsack_per_round), x, depth, stats_.knapsack_covers,
+                            stats_.knapsack_tree);
     }
     int clique_round(Lp& lp, const std::vector<double>& x, int depth) {
         if (cliques_.empty()) return 0;
-        cut_sink sink;
-        for (auto& c : cliques_.separate(x, opt_.clique_per_round)) sink.add(std::move(c));
-        const std::int64_t before = stats_.cuts;
-        const int added = admit(lp, sink, x, false);
-        stats_.cliques += stats_.cuts - before;
-        if (depth > 0) stats_.clique_tree += stats_.cuts - before;
-        return added;
+        return admit_family(lp, cliques_.separate(x, opt_.clique_per_round), x, depth, stats_.cliques,
+                            stats_.clique_tree);
     }
     int cmir_round(Lp& lp, const std::vector<double>& x, int depth) {
-        cut_sink sink;
-        for (auto& c : cmir_.separate(x, opt_.cmir_per_round)) sink.add(std::move(c));
-        const std::int64_t before = stats_.cuts;
-        const int added = admit(lp, sink, x, false);
-        stats_.cmir += stats_.cuts - before;
-        if (depth > 0) {
-            stats_.cmir_tree += stats_.cuts - before;
-            cmir_misses_ = stats_.cuts > before ? 0 : cmir_misses_ + 1;
-        }
+        std::int64_t admitted = 0;
+        const int added =
+            admit_family(lp, cmir_.separate(x, opt_.cmir_per_round), x, depth, stats_.cmir, stats_.cmir_tree, &admitted);
+        if (depth > 0) cmir_misses_ = admitted > 0 ? 0 : cmir_misses_ + 1;
         return added;
     }
 
