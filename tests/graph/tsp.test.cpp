@@ -184,6 +184,7 @@ TEST_CASE("solve_tsp stopped early reports a bound below the known optimum (kroA
     const auto d = [&inst](int i, int j) { return static_cast<double>(inst.distance(i, j)); };
     graph::tsp_options opt;
     opt.lim.node_limit = 3;
+    opt.combs = false; // with the root's block combs kroA100 is proven within 3 nodes
     const graph::tsp_result r = graph::solve_tsp(inst.dimension, d, opt);
     REQUIRE(r.status == termination::node_limit);
     CHECK(r.bound <= optima.at("tsplib/kroA100.tsp") + 1e-6);
