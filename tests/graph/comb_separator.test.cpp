@@ -1,10 +1,13 @@
 // Tests of graph/comb_separator.hpp: hand-built points with known violated combs (a blossom and a
 // comb with a 3-node tooth that no blossom handle finds), and every comb found at random degree-2
 // points checked against all tours (brute force, n <= 8) and violated where found.
+
 #include <doctest/doctest.h>
 
 #include <scanplan/graph/blossom_separator.hpp>
 #include <scanplan/graph/comb_separator.hpp>
+
+#include "../support/complete_graph.hpp"
 
 #include <algorithm>
 #include <numeric>
@@ -16,21 +19,9 @@ using namespace scanplan;
 
 namespace {
 
-std::vector<std::pair<int, int>> all_edges(int n) {
-    std::vector<std::pair<int, int>> e;
-    for (int i = 0; i < n; ++i)
-        for (int j = i + 1; j < n; ++j) e.emplace_back(i, j);
-    return e;
-}
-
-int index_of(int n, int u, int v) { // edge {u, v} in all_edges(n)
-    if (u > v) std::swap(u, v);
-    return u * n - u * (u + 1) / 2 + (v - u - 1);
-}
-
-void add_cycle(int n, const std::vector<int>& order, double w, std::vector<double>& x) {
-    for (std::size_t k = 0; k < order.size(); ++k) x[index_of(n, order[k], order[(k + 1) % order.size()])] += w;
-}
+using test::add_cycle;
+using test::all_edges;
+using test::index_of;
 
 /// x(delta(S)) at x over all edges of K_n.
 double cut_value(int n, const std::vector<int>& S, const std::vector<double>& x) {
