@@ -22,6 +22,27 @@ using lp::inf;
 
 namespace {
 
+/// The reduced LP's solve (an LP without columns is its objective offset, optimal).
+struct reduced_solution {
+    termination status = termination::optimal;
+    std::vector<double> x, y;
+    lp::basis b;
+    double objective = 0.0;
+};
+
+reduced_solution solve_reduced(const lp::lp_problem& red) {
+    reduced_solution r;
+    r.objective = red.objective_offset;
+    if (red.num_cols() == 0) return r;
+    lp::simplex_solver rs(red);
+    r.status = rs.solve();
+    r.x = rs.primal();
+    r.y = rs.row_duals();
+    r.b = rs.get_basis();
+    r.objective = rs.objective();
+    return r;
+}
+
 /// A random LP with 2-6 rows and columns; `feature` adds structure for one rule.
 lp::lp_problem random_lp(std::mt19937& rng, int feature) {
     auto pick = [&](int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); };
@@ -197,17 +218,11 @@ TEST_CASE("presolve: random small LPs give the status and optimum of the unpreso
             const lp::lp_problem& red = pre.reduced();
             CHECK(red.num_rows() == p.num_rows() - st.rows_removed);
             CHECK(red.num_cols() == p.num_cols() - st.columns_removed);
-            termination rt = termination::optimal;
-            std::vector<double> xr;
-            lp::basis br;
-            double zr = red.objective_offset;
-            if (red.num_cols() > 0) {
-                lp::simplex_solver rs(red);
-                rt = rs.solve();
-                xr = rs.primal();
-                br = rs.get_basis();
-                zr = rs.objective();
-            }
+            const reduced_solution rsol = solve_reduced(red);
+            const termination rt = rsol.status;
+            const std::vector<double>& xr = rsol.x;
+            const lp::basis& br = rsol.b;
+            const double zr = rsol.objective;
             if (t0 == termination::optimal) {
                 REQUIRE(rt == termination::optimal);
                 CHECK(zr == doctest::Approx(plain.objective()).epsilon(1e-7));
@@ -496,18 +511,12 @@ TEST_CASE("presolve: planted duplicate rows and columns") {
             const lp::lp_problem& red = pre.reduced();
             CHECK(red.num_rows() == p.num_rows() - st.rows_removed);
             CHECK(red.num_cols() == p.num_cols() - st.columns_removed);
-            termination rt = termination::optimal;
-            std::vector<double> xr, yr;
-            lp::basis br;
-            double zr = red.objective_offset;
-            if (red.num_cols() > 0) {
-                lp::simplex_solver rs(red);
-                rt = rs.solve();
-                xr = rs.primal();
-                yr = rs.row_duals();
-                br = rs.get_basis();
-                zr = rs.objective();
-            }
+            const reduced_solution rsol = solve_reduced(red);
+            const termination rt = rsol.status;
+            const std::vector<double>& xr = rsol.x;
+            const std::vector<double>& yr = rsol.y;
+            const lp::basis& br = rsol.b;
+            const double zr = rsol.objective;
             if (t0 == termination::optimal) {
                 REQUIRE(rt == termination::optimal);
                 CHECK(zr == doctest::Approx(plain.objective()).epsilon(1e-7));
