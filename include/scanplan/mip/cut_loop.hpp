@@ -139,17 +139,15 @@ private:
         return added;
     }
     /// Admits one family's cuts; counts them into `total`, and into `tree` below the root.
-    /// Returns the rows added and, through `admitted`, how many cuts were admitted.
+    /// Returns the rows added.
     int admit_family(Lp& lp, std::vector<cut> cuts, const std::vector<double>& x, int depth, std::int64_t& total,
-                     std::int64_t& tree, std::int64_t* admitted = nullptr) {
+                     std::int64_t& tree) {
         cut_sink sink;
         for (auto& c : cuts) sink.add(std::move(c));
         const std::int64_t before = stats_.cuts;
         const int added = admit(lp, sink, x, false);
-        const std::int64_t n = stats_.cuts - before;
-        total += n;
-        if (depth > 0) tree += n;
-        if (admitted) *admitted = n;
+        total += stats_.cuts - before;
+        if (depth > 0) tree += stats_.cuts - before;
         return added;
     }
     int knapsack_round(Lp& lp, const std::vector<double>& x, int depth) {
@@ -162,10 +160,9 @@ private:
                             stats_.clique_tree);
     }
     int cmir_round(Lp& lp, const std::vector<double>& x, int depth) {
-        std::int64_t admitted = 0;
-        const int added =
-            admit_family(lp, cmir_.separate(x, opt_.cmir_per_round), x, depth, stats_.cmir, stats_.cmir_tree, &admitted);
-        if (depth > 0) cmir_misses_ = admitted > 0 ? 0 : cmir_misses_ + 1;
+        const std::int64_t before = stats_.cmir;
+        const int added = admit_family(lp, cmir_.separate(x, opt_.cmir_per_round), x, depth, stats_.cmir, stats_.cmir_tree);
+        if (depth > 0) cmir_misses_ = stats_.cmir > before ? 0 : cmir_misses_ + 1;
         return added;
     }
 

@@ -246,11 +246,8 @@ inline termination dual_phase1(simplex_state& st, const budget& time) {
     const std::vector<double> lo = st.lo, up = st.up;
     for (int j = 0; j < st.n + st.m; ++j) {
         const bool has_lo = std::isfinite(lo[j]), has_up = std::isfinite(up[j]);
-        st.lo[j] = has_lo ? 0.0 : -1.0;
+        st.lo[j] = has_lo ? 0.0 : -1.0; // lower only [0, 1], upper only [-1, 0], free [-1, 1], boxed [0, 0]
         st.up[j] = has_up ? 0.0 : 1.0;
-        if (has_lo && !has_up) st.up[j] = 1.0;
-        if (has_up && !has_lo) st.lo[j] = -1.0;
-        if (has_lo && has_up) st.lo[j] = st.up[j] = 0.0;
     }
     for (int j = 0; j < st.n + st.m; ++j)
         if (st.stat[j] != basis_status::basic) st.place_nonbasic(j, st.d[j] < 0 ? basis_status::at_upper : basis_status::at_lower);
