@@ -20,6 +20,7 @@ namespace {
 using test::add_cycle;
 using test::all_edges;
 using test::index_of;
+using test::random_order;
 
 } // namespace
 
@@ -85,9 +86,7 @@ TEST_CASE("every blossom cut at random degree-2 points holds for every tour (bru
     for (int trial = 0; trial < 1200; ++trial) {
         const int extra = static_cast<int>(rng() % 4), n = 6 + extra;
         const auto e = all_edges(n);
-        std::vector<int> label(n);
-        std::iota(label.begin(), label.end(), 0);
-        std::shuffle(label.begin(), label.end(), rng);
+        const std::vector<int> label = random_order(n, rng);
         std::vector<double> x(e.size(), 0.0);
         if (trial % 4 != 3) {
             const double mix = 0.05 * static_cast<double>(rng() % 7); // 0 .. 0.3
@@ -100,16 +99,12 @@ TEST_CASE("every blossom cut at random degree-2 points holds for every tour (bru
                 for (std::size_t k = 0; k + 1 < teeth[t].size(); ++k)
                     x[index_of(n, label[teeth[t][k]], label[teeth[t][k + 1]])] += 1.0 - mix;
             }
-            std::vector<int> perm(n);
-            std::iota(perm.begin(), perm.end(), 0);
-            std::shuffle(perm.begin(), perm.end(), rng);
+            const std::vector<int> perm = random_order(n, rng);
             add_cycle(n, perm, mix, x);
         } else {
             const int parts = 2 + static_cast<int>(rng() % 3);
             for (int f = 0; f < parts; ++f) { // a tour or two cycles of >= 3 nodes
-                std::vector<int> perm(n);
-                std::iota(perm.begin(), perm.end(), 0);
-                std::shuffle(perm.begin(), perm.end(), rng);
+                const std::vector<int> perm = random_order(n, rng);
                 if (n < 6 || rng() % 2 == 0) {
                     add_cycle(n, perm, 1.0 / parts, x);
                 } else {

@@ -22,6 +22,7 @@ namespace {
 using test::add_cycle;
 using test::all_edges;
 using test::index_of;
+using test::random_order;
 
 /// x(delta(S)) at x over all edges of K_n.
 double cut_value(int n, const std::vector<int>& S, const std::vector<double>& x) {
@@ -151,9 +152,7 @@ TEST_CASE("every comb found at random degree-2 points holds for every tour (brut
         const int kind = trial % 3;
         const int n = kind == 1 ? 8 : 6 + static_cast<int>(rng() % 3);
         const auto e = all_edges(n);
-        std::vector<int> label(n);
-        std::iota(label.begin(), label.end(), 0);
-        std::shuffle(label.begin(), label.end(), rng);
+        const std::vector<int> label = random_order(n, rng);
         std::vector<double> x(e.size(), 0.0);
         const double mix = 0.05 * static_cast<double>(rng() % 7); // 0 .. 0.3
         auto put = [&](int u, int v, double w) { x[index_of(n, label[u], label[v])] += w * (1.0 - mix); };
@@ -171,16 +170,12 @@ TEST_CASE("every comb found at random degree-2 points holds for every tour (brut
             for (auto [u, v] : {std::pair{6, 7}, {1, 4}, {2, 5}}) put(u, v, 1.0);
         }
         if (kind != 2) {
-            std::vector<int> perm(n);
-            std::iota(perm.begin(), perm.end(), 0);
-            std::shuffle(perm.begin(), perm.end(), rng);
+            const std::vector<int> perm = random_order(n, rng);
             add_cycle(n, perm, mix, x);
         } else {
             const int parts = 2 + static_cast<int>(rng() % 3);
             for (int f = 0; f < parts; ++f) {
-                std::vector<int> perm(n);
-                std::iota(perm.begin(), perm.end(), 0);
-                std::shuffle(perm.begin(), perm.end(), rng);
+                const std::vector<int> perm = random_order(n, rng);
                 if (rng() % 2 == 0) add_cycle(n, perm, 1.0 / parts, x);
                 else {
                     add_cycle(n, std::vector<int>(perm.begin(), perm.begin() + 3), 1.0 / parts, x);

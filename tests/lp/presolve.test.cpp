@@ -219,21 +219,17 @@ TEST_CASE("presolve: random small LPs give the status and optimum of the unpreso
             CHECK(red.num_rows() == p.num_rows() - st.rows_removed);
             CHECK(red.num_cols() == p.num_cols() - st.columns_removed);
             const reduced_solution rsol = solve_reduced(red);
-            const termination rt = rsol.status;
-            const std::vector<double>& xr = rsol.x;
-            const lp::basis& br = rsol.b;
-            const double zr = rsol.objective;
             if (t0 == termination::optimal) {
-                REQUIRE(rt == termination::optimal);
-                CHECK(zr == doctest::Approx(plain.objective()).epsilon(1e-7));
-                const auto s = pre.postsolve(xr, br);
+                REQUIRE(rsol.status == termination::optimal);
+                CHECK(rsol.objective == doctest::Approx(plain.objective()).epsilon(1e-7));
+                const auto s = pre.postsolve(rsol.x, rsol.b);
                 CHECK(s.b.basic_count() == p.num_rows());
                 CHECK(max_violation(p, s.x) <= 1e-7);
                 CHECK(objective_of(p, s.x) == doctest::Approx(plain.objective()).epsilon(1e-7));
             } else if (t0 == termination::infeasible) {
-                CHECK(rt == termination::infeasible);
+                CHECK(rsol.status == termination::infeasible);
             } else {
-                CHECK(rt != termination::optimal);
+                CHECK(rsol.status != termination::optimal);
             }
         }
 
@@ -512,15 +508,10 @@ TEST_CASE("presolve: planted duplicate rows and columns") {
             CHECK(red.num_rows() == p.num_rows() - st.rows_removed);
             CHECK(red.num_cols() == p.num_cols() - st.columns_removed);
             const reduced_solution rsol = solve_reduced(red);
-            const termination rt = rsol.status;
-            const std::vector<double>& xr = rsol.x;
-            const std::vector<double>& yr = rsol.y;
-            const lp::basis& br = rsol.b;
-            const double zr = rsol.objective;
             if (t0 == termination::optimal) {
-                REQUIRE(rt == termination::optimal);
-                CHECK(zr == doctest::Approx(plain.objective()).epsilon(1e-7));
-                const auto s = pre.postsolve(xr, br, true, yr);
+                REQUIRE(rsol.status == termination::optimal);
+                CHECK(rsol.objective == doctest::Approx(plain.objective()).epsilon(1e-7));
+                const auto s = pre.postsolve(rsol.x, rsol.b, true, rsol.y);
                 CHECK(s.b.basic_count() == p.num_rows());
                 CHECK(max_violation(p, s.x) <= 1e-7);
                 CHECK(objective_of(p, s.x) == doctest::Approx(plain.objective()).epsilon(1e-7));
@@ -548,9 +539,9 @@ TEST_CASE("presolve: planted duplicate rows and columns") {
                     }
                 }
             } else if (t0 == termination::infeasible) {
-                CHECK(rt == termination::infeasible);
+                CHECK(rsol.status == termination::infeasible);
             } else {
-                CHECK(rt != termination::optimal);
+                CHECK(rsol.status != termination::optimal);
             }
         }
         const lp::presolved_solve r = lp::solve_with_presolve(p, lp::simplex_options{}, opt);

@@ -323,6 +323,7 @@ TEST_CASE("dual steepest-edge weights equal the squared norms of the rows of the
     int checked = 0, structural_left = 0;
     for (int trial = 0; trial < 30; ++trial) {
         const lp::lp_problem p = dual_start_lp(rng, 12, 24);
+        std::vector<int> previous_head; // the basis after k - 1 pivots
         for (int k = 1; k <= 30; ++k) {
             lp::simplex_options opt;
             opt.lim.iteration_limit = k;
@@ -340,9 +341,9 @@ TEST_CASE("dual steepest-edge weights equal the squared norms of the rows of the
                 CHECK(std::abs(st.dse[i] - truth) <= 1e-7 * (1.0 + truth));
                 ++checked;
             }
-            int structurals_basic = 0;
-            for (int i = 0; i < st.m; ++i) structurals_basic += st.head[i] < st.n;
-            if (structurals_basic < k) ++structural_left; // some structural has left again
+            for (int j : previous_head) // a structural basic after k - 1 pivots is not after k: it left
+                if (j < st.n && std::find(st.head.begin(), st.head.end(), j) == st.head.end()) ++structural_left;
+            previous_head = st.head;
         }
     }
     CHECK(checked > 1000);

@@ -1,8 +1,10 @@
 // Edges of the complete graph K_n for the separator tests: the list in index order, the index
-// of {u, v} in it, and a cycle's weight added onto a point x over those edges.
+// of {u, v} in it, a cycle's weight added onto a point x over those edges, random tours.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <numeric>
 #include <utility>
 #include <vector>
 
@@ -25,6 +27,15 @@ inline int index_of(int n, int u, int v) {
 /// Adds w on the edges of the cycle through the nodes in `order` (closing back to the first).
 inline void add_cycle(int n, const std::vector<int>& order, double w, std::vector<double>& x) {
     for (std::size_t k = 0; k < order.size(); ++k) x[index_of(n, order[k], order[(k + 1) % order.size()])] += w;
+}
+
+/// The nodes 0..n-1 in a random order (a random tour of K_n).
+template <class Rng>
+std::vector<int> random_order(int n, Rng& rng) {
+    std::vector<int> perm(static_cast<std::size_t>(n));
+    std::iota(perm.begin(), perm.end(), 0);
+    std::shuffle(perm.begin(), perm.end(), rng);
+    return perm;
 }
 
 } // namespace scanplan::test
