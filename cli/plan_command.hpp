@@ -49,6 +49,8 @@ inline const std::string plan_usage = std::string(
     "  --seed N        seed of the randomised parts (local search)\n"
     "  --ls-neighbours NP  local search: route neighbours re-planned with each standpoint (even, default 2)\n"
     "  --ls-iterations I   local search: passes over the standpoints (default 2)\n"
+    "  --ls-restarts R     local search: further runs of those passes from the start, each shuffled anew,\n"
+    "                      while time is left; the best run is kept (default 4; 0: the paper's one run)\n"
     "  --ls-candidates C   local search: free candidates per subproblem (default 40)\n"
     "  --refine        after the plan is found, move each standpoint off the grid (within --refine-radius)\n"
     "                  to shorten the tour, keeping coverage and registrability (summary: tour_length_grid)\n"
@@ -109,7 +111,7 @@ inline std::string feasible_hint_lines(const geometry::feasible_parameters& f) {
 inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
     args a(argc, argv, 2,
            detail::with(detail::with(detail::parameter_flags(), {"--method", "--formulation", "--time-limit", "--seed", "-o", "--svg", "--threads", "--report", "--gpx", "--crs",
-                                                    "--ls-neighbours", "--ls-iterations", "--ls-candidates", "--refine-radius"}),
+                                                    "--ls-neighbours", "--ls-iterations", "--ls-restarts", "--ls-candidates", "--refine-radius"}),
                         detail::model_export_flags()),
            detail::with(detail::parameter_switches(), {"--json", "--quiet", "--help", "--refine"}));
     if (a.has("--help")) {
@@ -213,6 +215,7 @@ inline int plan_command(int argc, char** argv, const std::atomic<bool>& stop) {
     opt.ls_neighbours = whole("--ls-neighbours", opt.ls_neighbours, 0);
     if (opt.ls_neighbours % 2 != 0) throw args::usage("flag --ls-neighbours expects an even number");
     opt.ls_iterations = whole("--ls-iterations", opt.ls_iterations, 1);
+    opt.ls_restarts = whole("--ls-restarts", opt.ls_restarts, 0);
     opt.ls_candidates = whole("--ls-candidates", opt.ls_candidates, 0);
     if (a.has("--refine-radius") && !a.has("--refine")) throw args::usage("flag --refine-radius needs --refine");
     const double refine_radius = a.number("--refine-radius", 0);

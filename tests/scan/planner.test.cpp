@@ -465,6 +465,65 @@ TEST_CASE("LocalSearch: a valid plan, never longer than TwoStep's, LS+OneStep re
     }
 }
 
+TEST_CASE("LocalSearch restarts: each run valid, the best one kept, never worse than the first run") {
+    // ls_restarts = 0 is the paper's single run; with restarts the same first run comes
+    // first (same seed, same shuffles), so the kept plan is never worse than it. The start
+    // is every candidate of a jittered 7 x 5 grid in a random order: far from a local
+    // optimum, so runs in different orders end in different plans.
+    std::mt19937 rng(4242);
+    std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+    int better = 0;
+    for (int instance = 0; instance < 12; ++instance) {
+        const bool closed = instance % 2 == 0;
+        std::vector<std::vector<int>> rows;
+        for (int r = 0; r < 14; ++r) {
+            const int cx = static_cast<int>(rng() % 7), cy = static_cast<int>(rng() % 5);
+            std::vector<int> row{cx + 7 * cy};
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int x = cx + dx, y = cy + dy;
+                    if ((dx != 0 || dy != 0) && x >= 0 && x < 7 && y >= 0 && y < 5 && rng() % 2 == 0) row.push_back(x + 7 * y);
+                }
+            rows.push_back(row);
+        }
+        auto g = scanplan::test::grid_scene_of_size(7, 5, rows, true);
+        for (auto& c : g.candidates) c.x += jitter(rng), c.y += jitter(rng);
+        const int n = static_cast<int>(g.candidates.size());
+        g.routes.candidates = g.candidates;
+        for (int a = 0; a < n; ++a)
+            for (int b = 0; b < n; ++b)
+                g.routes.distance[static_cast<std::size_t>(a) * n + b] =
+                    std::hypot(g.candidates[a].x - g.candidates[b].x, g.candidates[a].y - g.candidates[b].y);
+        scan::plan start;
+        start.status = termination::feasible;
+        start.closed_tour = closed;
+        start.standpoints.resize(static_cast<std::size_t>(n));
+        std::iota(start.standpoints.begin(), start.standpoints.end(), 0);
+        std::shuffle(start.standpoints.begin(), start.standpoints.end(), rng);
+        scan::plan_options o;
+        o.closed_tour = closed;
+        o.ls_neighbours = 2;
+        o.ls_candidates = 6;
+        o.seed = 11u + static_cast<unsigned>(instance);
+        o.ls_restarts = 0;
+        const scan::plan one_run = scan::solve_local_search(g, o, &start);
+        o.ls_restarts = 6;
+        const scan::plan restarted = scan::solve_local_search(g, o, &start);
+        check_valid_plan(g, one_run, closed);
+        check_valid_plan(g, restarted, closed);
+        CHECK(restarted.standpoints.size() <= one_run.standpoints.size());
+        if (restarted.standpoints.size() == one_run.standpoints.size())
+            CHECK(restarted.tour_length <= one_run.tour_length + 1e-9);
+        if (restarted.standpoints.size() < one_run.standpoints.size() || restarted.tour_length < one_run.tour_length - 1e-9)
+            ++better;
+    }
+    CHECK(better > 0); // the restarts found plans the first run did not
+    scan::plan_options bad;
+    bad.method = scan::plan_method::localsearch;
+    bad.ls_restarts = -1;
+    CHECK_THROWS_AS(scan::solve_plan(grid_scene({{0}, {3}}, true), bad), scanplan::invalid_argument);
+}
+
 TEST_CASE("dominance presolve keeps the optimum: a candidate that sees less than a neighbour") {
     // Rows seen by 1 alone and by {1, 2}: 2 is dominated by 1 only if N[2] is within N[1].
     const auto g = grid_scene({{1}, {1, 2}, {10}}, false);

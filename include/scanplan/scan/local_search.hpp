@@ -176,6 +176,8 @@ inline void check_local_search_options(const plan_options& opt) {
         throw invalid_argument("scan.ls_neighbours", "local search neighbours must be even and >= 0, got " +
                                                          std::to_string(opt.ls_neighbours));
     if (opt.ls_iterations < 1) throw invalid_argument("scan.ls_iterations", "local search needs at least one iteration");
+    if (opt.ls_restarts < 0)
+        throw invalid_argument("scan.ls_restarts", "local search restarts must be >= 0, got " + std::to_string(opt.ls_restarts));
 }
 
 } // namespace detail
@@ -185,7 +187,10 @@ inline void check_local_search_options(const plan_options& opt) {
 /// i = ls_iterations times, for every standpoint s in shuffled order (seeded
 /// by opt.seed), re-plan s and its np = ls_neighbours route neighbours (np/2
 /// on each side) with the OneStep model, the rest of the route fixed, and
-/// keep the result when it has fewer standpoints or a shorter route. The
+/// keep the result when it has fewer standpoints or a shorter route. Then,
+/// while time is left, up to ls_restarts further runs of the i passes from the
+/// same start, each in its own shuffled order; the best run's route is kept
+/// (run 0 is the paper's algorithm, so restarts never give a worse plan). The
 /// plan is feasible, not proven optimal: status feasible, optimal false,
 /// bound_standpoints the start's, no tour bound.
 inline plan solve_local_search(const geometry::scene_geometry& g, const plan_options& opt, const plan* start = nullptr) {
@@ -198,46 +203,66 @@ inline plan solve_local_search(const geometry::scene_geometry& g, const plan_opt
         return out;
     }
     const double initial = out.tour_length;
-    std::vector<int> route = out.standpoints;
+    const std::vector<int> start_route = out.standpoints;
     const std::vector<std::vector<int>> coverage = detail::reduced_coverage(g); // once for every window
     std::mt19937 rng(opt.seed ? opt.seed : 20240611u);
     const int half = opt.ls_neighbours / 2;
-    bool stopped = false;
+    bool stopped = false; // the time ran out in the first run (a restart may always be cut short)
     int improvements = 0;
-    for (int iter = 0; iter < opt.ls_iterations && !stopped; ++iter) {
-        std::vector<int> order = route;
-        std::shuffle(order.begin(), order.end(), rng);
-        for (int s : order) {
-            if (opt.lim.time.exhausted()) {
-                stopped = true;
-                break;
+    std::vector<int> best_route;
+    double best_length = 0.0;
+    int runs = 0;
+    for (int run = 0; run <= opt.ls_restarts; ++run) {
+        if (run > 0 && opt.lim.time.exhausted()) break;
+        ++runs;
+        std::vector<int> route = start_route;
+        bool run_stopped = false;
+        for (int iter = 0; iter < opt.ls_iterations && !run_stopped; ++iter) {
+            std::vector<int> order = route;
+            std::shuffle(order.begin(), order.end(), rng);
+            for (int s : order) {
+                if (opt.lim.time.exhausted()) {
+                    run_stopped = true;
+                    break;
+                }
+                const auto pos_it = std::find(route.begin(), route.end(), s);
+                if (pos_it == route.end()) continue; // replaced by an earlier step
+                const int pos = static_cast<int>(pos_it - route.begin()), len = static_cast<int>(route.size());
+                int lo = pos - half, hi = pos + half;
+                if (hi - lo + 1 > len - 1 && opt.closed_tour) { lo = pos, hi = pos + std::max(0, len - 3); }
+                if (!opt.closed_tour) lo = std::max(lo, 0), hi = std::min(hi, len - 1);
+                const detail::window_result w = detail::improve_window(g, coverage, opt, route, lo, hi, opt.lim);
+                out.nodes += w.nodes;
+                if (!w.improved) continue;
+                ++improvements;
+                // Splice: route positions lo..hi (cyclic when closed) become w.window.
+                std::vector<int> next;
+                if (opt.closed_tour) {
+                    for (int i = hi + 1; i < lo + len; ++i) next.push_back(route[((i % len) + len) % len]);
+                    next.insert(next.end(), w.window.begin(), w.window.end());
+                } else {
+                    next.assign(route.begin(), route.begin() + lo);
+                    next.insert(next.end(), w.window.begin(), w.window.end());
+                    next.insert(next.end(), route.begin() + hi + 1, route.end());
+                }
+                route = std::move(next);
             }
-            const auto pos_it = std::find(route.begin(), route.end(), s);
-            if (pos_it == route.end()) continue; // replaced by an earlier step
-            const int pos = static_cast<int>(pos_it - route.begin()), len = static_cast<int>(route.size());
-            int lo = pos - half, hi = pos + half;
-            if (hi - lo + 1 > len - 1 && opt.closed_tour) { lo = pos, hi = pos + std::max(0, len - 3); }
-            if (!opt.closed_tour) lo = std::max(lo, 0), hi = std::min(hi, len - 1);
-            const detail::window_result w = detail::improve_window(g, coverage, opt, route, lo, hi, opt.lim);
-            out.nodes += w.nodes;
-            if (!w.improved) continue;
-            ++improvements;
-            // Splice: route positions lo..hi (cyclic when closed) become w.window.
-            std::vector<int> next;
-            if (opt.closed_tour) {
-                for (int i = hi + 1; i < lo + len; ++i) next.push_back(route[((i % len) + len) % len]);
-                next.insert(next.end(), w.window.begin(), w.window.end());
-            } else {
-                next.assign(route.begin(), route.begin() + lo);
-                next.insert(next.end(), w.window.begin(), w.window.end());
-                next.insert(next.end(), route.begin() + hi + 1, route.end());
-            }
-            route = std::move(next);
         }
+        if (run == 0) stopped = run_stopped;
+        // Every run's route is feasible (each splice keeps coverage and registrability):
+        // the fewest standpoints, then the shortest route, is kept.
+        const double length = detail::route_length(g, route, opt.closed_tour);
+        if (run == 0 || route.size() < best_route.size() ||
+            (route.size() == best_route.size() && length < best_length - 1e-9 * std::max(1.0, best_length))) {
+            best_route = route;
+            best_length = length;
+        }
+        if (stopped) break;
     }
+    const std::vector<int>& route = best_route;
     detail::set_route(out, g, route);
-    opt.log(log_level::info, "local search: " + std::to_string(improvements) + " improving steps, route " +
-                                 std::to_string(initial) + " m -> " + std::to_string(out.tour_length) + " m");
+    opt.log(log_level::info, "local search: " + std::to_string(improvements) + " improving steps in " + std::to_string(runs) +
+                                 " run(s), route " + std::to_string(initial) + " m -> " + std::to_string(out.tour_length) + " m");
     // The count as the start proved it (for the route's count now); no tour bound: a heuristic.
     const termination tour = stopped ? (opt.lim.time.stop_requested() ? termination::interrupted : termination::time_limit)
                                      : termination::feasible;

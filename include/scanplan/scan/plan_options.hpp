@@ -20,6 +20,7 @@ struct plan_options {
     unsigned seed = 0;                   ///< LocalSearch order and LP perturbation (0: the defaults)
     int ls_neighbours = 2;               ///< LocalSearch: np, the route neighbours optimized with each standpoint (even)
     int ls_iterations = 2;               ///< LocalSearch: i, passes over the shuffled standpoints
+    int ls_restarts = 4;                 ///< LocalSearch: further runs of the i passes from the start, each shuffled anew, while time is left (best kept)
     int ls_candidates = 40;              ///< LocalSearch: free candidates per subproblem (nearest to the window)
 };
 
