@@ -145,6 +145,25 @@ brute_result brute_force(const lp::lp_problem& p, const std::vector<std::pair<do
     return r;
 }
 
+/// The branch-and-cut's answer against brute force: infeasible when it is, else optimal
+/// with a point of the original problem at the brute-force optimum and the bound there.
+void check_like_brute_force(const mip::branch_and_cut<>& bc, termination t, const lp::lp_problem& p,
+                            const brute_result& orig) {
+    if (!orig.feasible) {
+        CHECK(t == termination::infeasible);
+        CHECK_FALSE(bc.has_solution());
+        return;
+    }
+    REQUIRE(t == termination::optimal);
+    REQUIRE(bc.has_solution());
+    const auto& x = bc.solution();
+    REQUIRE(static_cast<int>(x.size()) == p.num_cols()); // the original's space
+    CHECK(mip::satisfies_problem(p, integer_mask(p), x, 1e-6, 1e-6));
+    CHECK(bc.objective() == doctest::Approx(orig.best).epsilon(1e-6));
+    CHECK(mip::objective_at(p, x) == doctest::Approx(orig.best).epsilon(1e-6));
+    CHECK(bc.bound() == doctest::Approx(orig.best).epsilon(1e-6));
+}
+
 mip::presolve_settings only(bool bounds, bool coefficients, bool probing, bool parallel = false, bool dominated = false,
                             bool implied = false) {
     mip::presolve_settings s;
@@ -457,19 +476,7 @@ TEST_CASE("branch-and-cut with mip presolve matches brute force on random MIPs, 
             mip::branch_and_cut<> bc(p, o);
             const termination t = bc.solve();
             if (bc.statistics().presolved) ++presolved;
-            if (!orig.feasible) {
-                CHECK(t == termination::infeasible);
-                CHECK_FALSE(bc.has_solution());
-                continue;
-            }
-            REQUIRE(t == termination::optimal);
-            REQUIRE(bc.has_solution());
-            const auto& x = bc.solution();
-            REQUIRE(static_cast<int>(x.size()) == p.num_cols()); // the original's space
-            CHECK(mip::satisfies_problem(p, integer_mask(p), x, 1e-6, 1e-6));
-            CHECK(bc.objective() == doctest::Approx(orig.best).epsilon(1e-6));
-            CHECK(mip::objective_at(p, x) == doctest::Approx(orig.best).epsilon(1e-6));
-            CHECK(bc.bound() == doctest::Approx(orig.best).epsilon(1e-6));
+            check_like_brute_force(bc, t, p, orig);
         }
         CHECK(presolved == 300);
     }
@@ -707,18 +714,7 @@ TEST_CASE("branch-and-cut with every mip presolve reduction matches brute force 
         column_reductions += st.presolve_parallel_merged + st.presolve_parallel_fixed + st.presolve_dominated_fixed +
                              st.presolve_implied_integers;
         ++solved;
-        if (!orig.feasible) {
-            CHECK(t == termination::infeasible);
-            CHECK_FALSE(bc.has_solution());
-            continue;
-        }
-        REQUIRE(t == termination::optimal);
-        REQUIRE(bc.has_solution());
-        const auto& x = bc.solution();
-        REQUIRE(static_cast<int>(x.size()) == p.num_cols());
-        CHECK(mip::satisfies_problem(p, integer_mask(p), x, 1e-6, 1e-6));
-        CHECK(bc.objective() == doctest::Approx(orig.best).epsilon(1e-6));
-        CHECK(bc.bound() == doctest::Approx(orig.best).epsilon(1e-6));
+        check_like_brute_force(bc, t, p, orig);
     }
     MESSAGE(solved << " solved, " << presolved << " presolved, " << column_reductions << " column reductions");
     CHECK(presolved > 200);

@@ -621,6 +621,20 @@ private:
         std::sort(out.begin(), out.end());
     }
 
+    /// Each active line (row or column) with at least `least` active entries: its active
+    /// entries sorted (lists[i]), and the list of those lines (`which`).
+    static void active_lines(const std::vector<entries>& lines, const std::vector<char>& line_on,
+                             const std::vector<int>& count, const std::vector<char>& entry_on, std::size_t least,
+                             std::vector<entries>& lists, std::vector<int>& which) {
+        lists.assign(lines.size(), {});
+        which.clear();
+        for (std::size_t i = 0; i < lines.size(); ++i)
+            if (line_on[i] && count[i] >= static_cast<int>(least)) {
+                active_sorted(lines[i], entry_on, lists[i]);
+                if (lists[i].size() >= least) which.push_back(static_cast<int>(i));
+            }
+    }
+
     /// A hash of the support and of the entries divided by the first one (log2 |ratio| in
     /// steps of 2^-16 and its sign): parallel lists hash alike unless a ratio sits on a step's edge.
     static std::uint64_t parallel_hash(const entries& e) {
@@ -682,14 +696,9 @@ private:
     /// Rows i, k with a_k = lambda a_i on the active columns: lambda a_i x in [rlo_k, rup_k] is
     /// a_i x in [rlo_k/lambda, rup_k/lambda] (sides swapped for lambda < 0), intersected with row i's.
     void duplicate_row_pass() {
-        const int m = orig_->num_rows();
-        std::vector<entries> lists(m);
+        std::vector<entries> lists;
         std::vector<int> which;
-        for (int i = 0; i < m; ++i)
-            if (row_on_[i] && row_count_[i] >= 2) {
-                active_sorted(rows_[i], col_on_, lists[i]);
-                if (lists[i].size() >= 2) which.push_back(i);
-            }
+        active_lines(rows_, row_on_, row_count_, col_on_, 2, lists, which);
         parallel_candidates(lists, which, [&](int i, int k, double lambda) {
             const double l = lambda > 0 ? rlo_[k] / lambda : rup_[k] / lambda;
             const double u = lambda > 0 ? rup_[k] / lambda : rlo_[k] / lambda;
@@ -720,14 +729,9 @@ private:
     /// column. Otherwise, if x_j can absorb the move without bound, x_k sits at the bound its
     /// side of the cost difference prefers (and the same with j and k exchanged).
     void duplicate_column_pass() {
-        const int n = orig_->num_cols();
-        std::vector<entries> lists(n);
+        std::vector<entries> lists;
         std::vector<int> which;
-        for (int j = 0; j < n; ++j)
-            if (col_on_[j] && col_count_[j] >= 1) {
-                active_sorted(cols_[j], row_on_, lists[j]);
-                if (!lists[j].empty()) which.push_back(j);
-            }
+        active_lines(cols_, col_on_, col_count_, row_on_, 1, lists, which);
         parallel_candidates(lists, which, [&](int j, int k, double lambda) {
             if (!col_on_[j] || !col_on_[k]) return false;
             const double delta = cost_[k] - lambda * cost_[j];

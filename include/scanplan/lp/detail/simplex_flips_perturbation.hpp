@@ -50,19 +50,33 @@ inline void apply_bound_flips(simplex_state& st, const std::vector<dual_candidat
     for (int i = 0; i < st.m; ++i) st.x[st.head[i]] -= change[i];
 }
 
+/// The random amounts of a cost perturbation: size (1 + |c_j|) u with u uniform in
+/// [0.5, 1), seeded by opt.seed and the iteration count (same seed, same pivots).
+class cost_perturbation {
+public:
+    cost_perturbation(const simplex_state& st, double size)
+        : rng_(st.opt.seed + static_cast<unsigned>(st.stats.iterations)), size_(size) {}
+    double magnitude(const simplex_state& st, int j) { return size_ * (1.0 + std::abs(st.cost[j])) * u_(rng_); }
+    bool chance(double p) { return u_(rng_) < p; } ///< true with probability 2 p - 1 for p in [0.5, 1]
+
+private:
+    std::mt19937 rng_;
+    std::uniform_real_distribution<double> u_{0.5, 1.0};
+    double size_;
+};
+
 /// Perturbs the working costs against stalling on degenerate vertices:
-/// nonbasics are pushed further from entering, seeded by opt.seed and the
-/// iteration count (same seed, same pivots). The driver removes it at the end.
+/// nonbasics are pushed further from entering, basics shifted at random.
+/// The driver removes it at the end.
 inline void perturb_costs(simplex_state& st) {
     st.perturbed = true;
-    std::mt19937 rng(st.opt.seed + static_cast<unsigned>(st.stats.iterations));
-    std::uniform_real_distribution<double> u(0.5, 1.0);
+    cost_perturbation amount(st, perturbation);
     for (int j = 0; j < st.n; ++j) {
-        const double mag = perturbation * (1.0 + std::abs(st.cost[j])) * u(rng);
+        const double mag = amount.magnitude(st, j);
         switch (st.stat[j]) {
         case basis_status::at_lower: st.work_cost[j] += mag; break;
         case basis_status::at_upper: st.work_cost[j] -= mag; break;
-        case basis_status::basic: st.work_cost[j] += (u(rng) < 0.75 ? mag : -mag); break;
+        case basis_status::basic: st.work_cost[j] += (amount.chance(0.75) ? mag : -mag); break;
         default: break;
         }
     }
@@ -75,11 +89,10 @@ inline void perturb_costs(simplex_state& st) {
 /// breakpoints break. The driver removes it at the end, as the primal one.
 inline void perturb_costs_dual(simplex_state& st) {
     st.perturbed = true;
-    std::mt19937 rng(st.opt.seed + static_cast<unsigned>(st.stats.iterations));
-    std::uniform_real_distribution<double> u(0.5, 1.0);
+    cost_perturbation amount(st, dual_perturbation);
     for (int j = 0; j < st.n; ++j) {
         if (st.is_fixed(j)) continue;
-        const double mag = dual_perturbation * (1.0 + std::abs(st.cost[j])) * u(rng);
+        const double mag = amount.magnitude(st, j);
         switch (st.stat[j]) {
         case basis_status::at_lower: st.work_cost[j] += mag, st.d[j] += mag; break;
         case basis_status::at_upper: st.work_cost[j] -= mag, st.d[j] -= mag; break;

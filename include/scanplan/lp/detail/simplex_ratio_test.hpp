@@ -41,21 +41,30 @@ inline bool primal_leaving_bound(const simplex_state& st, int i, double rate, bo
     return std::isfinite(bound);
 }
 
-/// Harris pass 1: the largest step with every basic variable inside its
-/// bounds relaxed by the feasibility tolerance (inf when nothing limits it).
-inline double harris_step_bound(const simplex_state& st, const vec& alpha, double dir, bool phase1) {
-    const double ptol = st.opt.tol.primal_feasibility;
+/// Calls f(i, bound, gap, rate) for every basic position i that limits the step of an
+/// entering variable moving in direction dir: |alpha_i| above the pivot tolerance and a
+/// bound toward which x_B(i) moves at |rate| per unit step, `gap` its distance to it.
+template <class F>
+inline void for_each_limiting_row(const simplex_state& st, const vec& alpha, double dir, bool phase1, F&& f) {
     const double pivtol = st.opt.tol.pivot;
-    double theta_max = inf;
     for (int i = 0; i < st.m; ++i) {
         if (std::abs(alpha[i]) <= pivtol) continue;
         const double rate = -dir * alpha[i];
         double bound;
         if (!primal_leaving_bound(st, i, rate, phase1, bound)) continue;
         const double xv = st.x[st.head[i]];
-        const double relaxed = rate < 0 ? (xv - bound + ptol) / -rate : (bound - xv + ptol) / rate;
-        theta_max = std::min(theta_max, relaxed);
+        f(i, bound, rate < 0 ? xv - bound : bound - xv, std::abs(rate));
     }
+}
+
+/// Harris pass 1: the largest step with every basic variable inside its
+/// bounds relaxed by the feasibility tolerance (inf when nothing limits it).
+inline double harris_step_bound(const simplex_state& st, const vec& alpha, double dir, bool phase1) {
+    const double ptol = st.opt.tol.primal_feasibility;
+    double theta_max = inf;
+    for_each_limiting_row(st, alpha, dir, phase1, [&](int, double, double gap, double rate) {
+        theta_max = std::min(theta_max, (gap + ptol) / rate);
+    });
     return theta_max;
 }
 
@@ -72,7 +81,6 @@ struct primal_step {
 /// ratio is at most theta_max the one with the largest |alpha|.
 inline primal_step harris_choose(const simplex_state& st, const vec& alpha, int q, double dir, bool phase1,
                                  double theta_max) {
-    const double pivtol = st.opt.tol.pivot;
     primal_step step;
     const double range = st.up[q] - st.lo[q];
     if (range <= theta_max) {
@@ -80,20 +88,15 @@ inline primal_step harris_choose(const simplex_state& st, const vec& alpha, int 
         return step;
     }
     double best_alpha = 0.0;
-    for (int i = 0; i < st.m; ++i) {
-        if (std::abs(alpha[i]) <= pivtol) continue;
-        const double rate = -dir * alpha[i];
-        double bound;
-        if (!primal_leaving_bound(st, i, rate, phase1, bound)) continue;
-        const double xv = st.x[st.head[i]];
-        const double exact = rate < 0 ? (xv - bound) / -rate : (bound - xv) / rate;
-        if (exact <= theta_max && std::abs(alpha[i]) > best_alpha) {
-            best_alpha = std::abs(alpha[i]);
+    for_each_limiting_row(st, alpha, dir, phase1, [&](int i, double bound, double gap, double rate) {
+        const double exact = gap / rate;
+        if (exact <= theta_max && rate > best_alpha) { // rate = |alpha_i|
+            best_alpha = rate;
             step.r = i;
             step.theta = std::max(exact, 0.0);
             step.leave_bound = bound;
         }
-    }
+    });
     return step;
 }
 
