@@ -8,7 +8,9 @@
 #include <scanplan/mip/detail/clique.hpp>
 #include <scanplan/mip/solution_check.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <random>
 #include <vector>
@@ -111,6 +113,84 @@ TEST_CASE("every row clique holds at every feasible point of random binary probl
     CHECK(cliques > 500);
     CHECK(with_complement > 100);
     CHECK(problems_with_points > 500);
+}
+
+TEST_CASE("separated cliques are valid, maximal, and at least as violated as the best clique by brute force") {
+    // Random binary problems at random points with some values at exactly 0 or 1 (so that lifting adds literals):
+    // every cut holds at every feasible point, its literals are a maximal clique of the conflict graph, and the
+    // most violated cut is at least as violated as the heaviest clique through a fractional literal (enumerated).
+    std::mt19937 rng(4242);
+    int separated = 0, lifted = 0, compared = 0;
+    for (int trial = 0; trial < 3000; ++trial) {
+        const lp::lp_problem p = random_binary_problem(rng);
+        CAPTURE(trial);
+        const auto is_int = integer_mask(p);
+        const mip::detail::clique_separator sep(p, p.col_lower, p.col_upper, is_int);
+        if (sep.empty()) continue;
+        const int n = p.num_cols();
+        std::vector<double> y(n);
+        for (int j = 0; j < n; ++j) {
+            const int kind = std::uniform_int_distribution<int>(0, 3)(rng);
+            y[j] = kind == 0 ? p.col_lower[j] : kind == 1 ? p.col_upper[j]
+                                                          : std::uniform_real_distribution<double>(0, p.col_upper[j])(rng);
+        }
+        const auto points = feasible_points(p);
+        const auto cuts = sep.separate(y, 1000);
+        std::vector<int> binaries;
+        for (int j = 0; j < n; ++j)
+            if (is_int[j] && p.col_lower[j] == 0 && p.col_upper[j] == 1) binaries.push_back(j);
+        double most_violated = 0.0;
+        for (const auto& c : cuts) {
+            ++separated;
+            for (const auto& x : points) REQUIRE(c.activity(x) <= c.upper + 1e-9);
+            most_violated = std::max(most_violated, c.violation(y));
+            std::vector<int> lits;
+            for (std::size_t k = 0; k < c.index.size(); ++k) lits.push_back(2 * c.index[k] + (c.value[k] < 0 ? 1 : 0));
+            double at_y = 0.0;
+            for (int lit : lits) at_y += literal_value(lit, y);
+            if (std::any_of(lits.begin(), lits.end(), [&](int lit) { return literal_value(lit, y) == 0.0; })) ++lifted;
+            CHECK(at_y > 1.0);
+            for (int a = 0; a < static_cast<int>(lits.size()); ++a)
+                for (int b = a + 1; b < static_cast<int>(lits.size()); ++b) REQUIRE(sep.adjacent(lits[a], lits[b]));
+            for (int j : binaries)
+                for (int lit : {2 * j, 2 * j + 1}) {
+                    if (std::find(lits.begin(), lits.end(), lit) != lits.end()) continue;
+                    bool all = true;
+                    for (int u : lits) all = all && u != (lit ^ 1) && sep.adjacent(u, lit);
+                    CHECK_FALSE(all); // maximal: no literal outside conflicts with every member
+                }
+        }
+        // Brute force over subsets of the literals of the binaries: the heaviest clique holding a fractional one.
+        std::vector<int> all_lits;
+        for (int j : binaries) {
+            all_lits.push_back(2 * j);
+            all_lits.push_back(2 * j + 1);
+        }
+        const int L = static_cast<int>(all_lits.size());
+        double best = 0.0;
+        for (std::uint32_t m = 1; m < (std::uint32_t{1} << L); ++m) {
+            std::vector<int> s;
+            for (int a = 0; a < L; ++a)
+                if (m >> a & 1) s.push_back(all_lits[a]);
+            bool clique = s.size() >= 2, fractional = false;
+            double w = 0.0;
+            for (std::size_t a = 0; a < s.size() && clique; ++a) {
+                const double v = literal_value(s[a], y);
+                fractional = fractional || (v > 1e-6 && v < 1 - 1e-6);
+                w += v;
+                for (std::size_t b = a + 1; b < s.size() && clique; ++b) clique = sep.adjacent(s[a], s[b]);
+            }
+            if (clique && fractional) best = std::max(best, w - 1.0);
+        }
+        if (best > 1e-4) {
+            ++compared;
+            CHECK(most_violated >= best - 1e-9);
+        }
+    }
+    MESSAGE(separated << " cuts, " << lifted << " lifted with a literal at 0, " << compared << " compared with brute force");
+    CHECK(separated > 300);
+    CHECK(lifted > 50);
+    CHECK(compared > 100);
 }
 
 TEST_CASE("clique separation joins three pairwise conflicts into one cut") {

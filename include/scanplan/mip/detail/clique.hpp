@@ -1,11 +1,12 @@
 // Clique cuts: the conflict graph of binary literals (x_j or 1 - x_j that no row lets be 1 together), kept as
-// one clique per row side, and a greedy separation that grows a clique of LP-positive literals across rows.
+// one clique per row side, and a separation (greedy and exact per seed) whose cliques are lifted to maximal ones.
 #pragma once
 
 #include "../../lp/lp_problem.hpp"
 #include "../cut.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <numeric>
@@ -83,13 +84,17 @@ public:
         return false;
     }
 
-    /// Cuts  sum of the clique's literals <= 1  violated by x by more than min_violation, from greedy cliques
-    /// seeded at each fractional literal (largest value first) and grown by its neighbours of largest value.
+    /// Cuts  sum of the clique's literals <= 1  violated by x by more than min_violation. For each fractional
+    /// literal s (largest value first), two cliques through s among its LP-positive neighbours: the greedy one
+    /// (neighbours of largest value first) and one of maximum weight (a branch-and-bound over the
+    /// clique_candidates neighbours of largest value, at most clique_search_nodes nodes). Each violated clique is
+    /// lifted to a maximal one with the neighbours at 0 (they keep the violation and make the cut stronger);
+    /// the max_cuts most violated distinct cliques are returned.
     std::vector<cut> separate(std::span<const double> x, int max_cuts) const {
         constexpr double min_violation = 1e-4;
         constexpr double positive = 1e-6;
         std::vector<cut> cuts;
-        if (cliques_.empty()) return cuts;
+        if (cliques_.empty() || max_cuts <= 0) return cuts;
         const int nlit = static_cast<int>(lit_cliques_.size());
         auto val = [&](int lit) { return (lit & 1) ? 1.0 - x[lit >> 1] : x[lit >> 1]; };
         std::vector<int> seeds;
@@ -99,53 +104,145 @@ public:
         }
         std::stable_sort(seeds.begin(), seeds.end(), [&](int a, int b) { return val(a) > val(b); });
         std::unordered_set<std::uint64_t> seen;
+        std::vector<std::pair<double, std::vector<int>>> found; // (violation, sorted literals)
         std::vector<char> mark(static_cast<std::size_t>(nlit), 0);
         std::vector<int> cand, members;
+        auto record = [&](std::vector<int> c) {
+            double sum = 0.0;
+            for (int lit : c) sum += val(lit);
+            if (c.size() < 2 || sum <= 1.0 + min_violation) return;
+            std::sort(c.begin(), c.end());
+            if (!seen.insert(hash_of(c)).second) return;
+            found.push_back({sum - 1.0, std::move(c)});
+        };
         for (int s : seeds) {
-            if (static_cast<int>(cuts.size()) >= max_cuts) break;
             cand.clear();
             for (int c : lit_cliques_[s])
                 for (int lit : cliques_[c])
-                    if (lit != s && !mark[lit] && val(lit) > positive) {
+                    if (lit != s && lit != (s ^ 1) && !mark[lit] && val(lit) > positive) {
                         mark[lit] = 1;
                         cand.push_back(lit);
                     }
             for (int lit : cand) mark[lit] = 0;
+            if (cand.empty()) continue;
             std::stable_sort(cand.begin(), cand.end(), [&](int a, int b) { return val(a) > val(b); });
+            // Greedy: every candidate, largest value first, that conflicts with all members so far.
             members.assign(1, s);
-            double sum = val(s);
             for (int v : cand) {
-                if ((v ^ 1) == s) continue;
                 bool ok = true;
-                for (int u : members)
-                    if ((u ^ 1) == v || !adjacent(u, v)) {
-                        ok = false;
-                        break;
-                    }
-                if (!ok) continue;
-                members.push_back(v);
-                sum += val(v);
+                for (std::size_t k = 1; k < members.size() && ok; ++k) ok = adjacent(members[k], v);
+                if (ok) members.push_back(v);
             }
-            if (members.size() < 2 || sum <= 1.0 + min_violation) continue;
-            std::sort(members.begin(), members.end());
-            std::uint64_t h = 1469598103934665603ull;
-            for (int lit : members) h = (h ^ static_cast<std::uint64_t>(lit)) * 1099511628211ull;
-            if (!seen.insert(h).second) continue;
-            cut c;
+            record(members);
+            // Maximum weight over the leading candidates.
+            if (cand.size() > clique_candidates) cand.resize(clique_candidates);
+            record(max_weight_clique(s, cand, val));
+        }
+        std::stable_sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+        seen.clear(); // two cliques may lift to the same one
+        for (auto& [viol, c] : found) {
+            if (static_cast<int>(cuts.size()) >= max_cuts) break;
+            lift(c, val);
+            if (!seen.insert(hash_of(c)).second) continue;
+            cut ct;
             double rhs = 1.0;
-            for (int lit : members) {
-                c.index.push_back(lit >> 1);
+            for (int lit : c) {
+                ct.index.push_back(lit >> 1);
                 if (lit & 1) {
-                    c.value.push_back(-1.0);
+                    ct.value.push_back(-1.0);
                     rhs -= 1.0;
                 } else {
-                    c.value.push_back(1.0);
+                    ct.value.push_back(1.0);
                 }
             }
-            c.upper = rhs;
-            cuts.push_back(std::move(c));
+            ct.upper = rhs;
+            cuts.push_back(std::move(ct));
         }
         return cuts;
+    }
+
+    /// At most this many neighbours (of largest LP value) enter the exact clique search of one seed.
+    static constexpr std::size_t clique_candidates = 63;
+    /// Nodes of the exact clique search of one seed before it keeps its best clique so far.
+    static constexpr int clique_search_nodes = 2000;
+
+private:
+    static std::uint64_t hash_of(const std::vector<int>& sorted) {
+        std::uint64_t h = 1469598103934665603ull;
+        for (int lit : sorted) h = (h ^ static_cast<std::uint64_t>(lit)) * 1099511628211ull;
+        return h;
+    }
+
+    /// A clique of maximum LP weight among s and its neighbours `cand` (at most 63, all adjacent to s),
+    /// by branch-and-bound on bit masks (bound: the weight so far plus the candidates left).
+    template <class Val>
+    std::vector<int> max_weight_clique(int s, const std::vector<int>& cand, const Val& val) const {
+        const int k = static_cast<int>(cand.size());
+        std::vector<std::uint64_t> adj(static_cast<std::size_t>(k), 0);
+        std::vector<double> w(static_cast<std::size_t>(k));
+        for (int a = 0; a < k; ++a) {
+            w[a] = val(cand[a]);
+            for (int b = a + 1; b < k; ++b)
+                if (adjacent(cand[a], cand[b])) {
+                    adj[a] |= std::uint64_t{1} << b;
+                    adj[b] |= std::uint64_t{1} << a;
+                }
+        }
+        std::uint64_t best_set = 0, current = 0;
+        double best = -1.0;
+        int nodes = 0;
+        auto mass = [&](std::uint64_t m) {
+            double t = 0.0;
+            for (; m; m &= m - 1) t += w[std::countr_zero(m)];
+            return t;
+        };
+        // Candidates are in decreasing weight: branch on the lowest bit first (largest weight).
+        auto expand = [&](auto&& self, std::uint64_t p, double weight) -> void {
+            if (weight > best) {
+                best = weight;
+                best_set = current;
+            }
+            while (p) {
+                if (++nodes > clique_search_nodes) return;
+                if (weight + mass(p) <= best + 1e-12) return;
+                const int v = std::countr_zero(p);
+                p &= p - 1;
+                current |= std::uint64_t{1} << v;
+                self(self, p & adj[v], weight + w[v]);
+                current &= ~(std::uint64_t{1} << v);
+            }
+        };
+        expand(expand, k == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << k) - 1, val(s));
+        std::vector<int> out{s};
+        for (std::uint64_t m = best_set; m; m &= m - 1) out.push_back(cand[std::countr_zero(m)]);
+        return out;
+    }
+
+    /// Extends the sorted clique c to a maximal one: the neighbours of its member in the fewest row cliques
+    /// that conflict with every member, largest LP value first; c stays sorted.
+    template <class Val>
+    void lift(std::vector<int>& c, const Val& val) const {
+        int pivot = c[0];
+        for (int lit : c)
+            if (lit_cliques_[lit].size() < lit_cliques_[pivot].size()) pivot = lit;
+        std::vector<int> cand;
+        for (int q : lit_cliques_[pivot])
+            for (int lit : cliques_[q])
+                if (!std::binary_search(c.begin(), c.end(), lit)) cand.push_back(lit);
+        std::sort(cand.begin(), cand.end());
+        cand.erase(std::unique(cand.begin(), cand.end()), cand.end());
+        std::stable_sort(cand.begin(), cand.end(), [&](int a, int b) { return val(a) > val(b); });
+        const std::size_t original = c.size();
+        for (int v : cand) {
+            bool ok = true;
+            for (int u : c)
+                if (u == (v ^ 1) || !adjacent(u, v)) {
+                    ok = false;
+                    break;
+                }
+            if (ok) c.push_back(v);
+        }
+        if (c.size() != original) std::sort(c.begin(), c.end());
     }
 
 private:
