@@ -193,6 +193,44 @@ TEST_CASE("separated cliques are valid, maximal, and at least as violated as the
     CHECK(compared > 100);
 }
 
+TEST_CASE("heaviest_clique finds a clique of maximum weight on random graphs (brute force)") {
+    std::mt19937 rng(99);
+    for (int trial = 0; trial < 400; ++trial) {
+        CAPTURE(trial);
+        const int k = std::uniform_int_distribution<int>(1, 14)(rng);
+        const double density = std::uniform_real_distribution<double>(0.2, 0.95)(rng);
+        std::vector<std::uint64_t> adj(k, 0);
+        std::vector<double> w(k);
+        for (int a = 0; a < k; ++a) {
+            w[a] = std::uniform_int_distribution<int>(0, 3)(rng) == 0 ? 0.0 : std::uniform_real_distribution<double>(0, 1)(rng);
+            for (int b = a + 1; b < k; ++b)
+                if (std::uniform_real_distribution<double>(0, 1)(rng) < density) {
+                    adj[a] |= std::uint64_t{1} << b;
+                    adj[b] |= std::uint64_t{1} << a;
+                }
+        }
+        double best = 0.0;
+        for (std::uint64_t m = 1; m < (std::uint64_t{1} << k); ++m) {
+            bool clique = true;
+            double t = 0.0;
+            for (int a = 0; a < k && clique; ++a)
+                if (m >> a & 1) {
+                    t += w[a];
+                    clique = (adj[a] | (std::uint64_t{1} << a) | ~m) == ~std::uint64_t{0};
+                }
+            if (clique) best = std::max(best, t);
+        }
+        const std::uint64_t got = mip::detail::heaviest_clique(adj, w, 1 << 30);
+        double t = 0.0;
+        for (int a = 0; a < k; ++a)
+            if (got >> a & 1) {
+                t += w[a];
+                REQUIRE((adj[a] | (std::uint64_t{1} << a) | ~got) == ~std::uint64_t{0}); // a clique
+            }
+        CHECK(t == doctest::Approx(best));
+    }
+}
+
 TEST_CASE("clique separation joins three pairwise conflicts into one cut") {
     // x + y <= 1, y + z <= 1, x + z <= 1 hold at (1/2, 1/2, 1/2); x + y + z <= 1 cuts it off.
     lp::lp_problem p;

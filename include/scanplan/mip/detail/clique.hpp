@@ -16,6 +16,39 @@
 
 namespace scanplan::mip::detail {
 
+/// The vertex set (a bit mask) of a clique of maximum total weight in a graph of at most 64 vertices with
+/// adjacency masks adj and weights w >= 0, by branch-and-bound (bound: the weight so far plus that of the
+/// candidates left), lowest vertex first: with weights in decreasing order the heavy cliques come early.
+/// After max_nodes nodes the best clique so far.
+inline std::uint64_t heaviest_clique(std::span<const std::uint64_t> adj, std::span<const double> w, int max_nodes) {
+    const int k = static_cast<int>(adj.size());
+    std::uint64_t best_set = 0, current = 0;
+    double best = 0.0;
+    int nodes = 0;
+    auto mass = [&](std::uint64_t m) {
+        double t = 0.0;
+        for (; m; m &= m - 1) t += w[std::countr_zero(m)];
+        return t;
+    };
+    auto expand = [&](auto&& self, std::uint64_t p, double weight) -> void {
+        if (weight > best) {
+            best = weight;
+            best_set = current;
+        }
+        while (p) {
+            if (++nodes > max_nodes) return;
+            if (weight + mass(p) <= best) return;
+            const int v = std::countr_zero(p);
+            p &= p - 1;
+            current |= std::uint64_t{1} << v;
+            self(self, p & adj[v], weight + w[v]);
+            current &= ~(std::uint64_t{1} << v);
+        }
+    };
+    expand(expand, k >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << k) - 1, 0.0);
+    return best_set;
+}
+
 /// Literal 2j is x_j, literal 2j+1 is 1 - x_j (binary columns only).
 class clique_separator {
 public:
@@ -162,7 +195,7 @@ public:
     }
 
     /// At most this many neighbours (of largest LP value) enter the exact clique search of one seed.
-    static constexpr std::size_t clique_candidates = 63;
+    static constexpr std::size_t clique_candidates = 64;
     /// Nodes of the exact clique search of one seed before it keeps its best clique so far.
     static constexpr int clique_search_nodes = 2000;
 
@@ -173,8 +206,7 @@ private:
         return h;
     }
 
-    /// A clique of maximum LP weight among s and its neighbours `cand` (at most 63, all adjacent to s),
-    /// by branch-and-bound on bit masks (bound: the weight so far plus the candidates left).
+    /// A clique of maximum LP weight among s and its neighbours `cand` (at most 64, all adjacent to s).
     template <class Val>
     std::vector<int> max_weight_clique(int s, const std::vector<int>& cand, const Val& val) const {
         const int k = static_cast<int>(cand.size());
@@ -188,33 +220,9 @@ private:
                     adj[b] |= std::uint64_t{1} << a;
                 }
         }
-        std::uint64_t best_set = 0, current = 0;
-        double best = -1.0;
-        int nodes = 0;
-        auto mass = [&](std::uint64_t m) {
-            double t = 0.0;
-            for (; m; m &= m - 1) t += w[std::countr_zero(m)];
-            return t;
-        };
-        // Candidates are in decreasing weight: branch on the lowest bit first (largest weight).
-        auto expand = [&](auto&& self, std::uint64_t p, double weight) -> void {
-            if (weight > best) {
-                best = weight;
-                best_set = current;
-            }
-            while (p) {
-                if (++nodes > clique_search_nodes) return;
-                if (weight + mass(p) <= best + 1e-12) return;
-                const int v = std::countr_zero(p);
-                p &= p - 1;
-                current |= std::uint64_t{1} << v;
-                self(self, p & adj[v], weight + w[v]);
-                current &= ~(std::uint64_t{1} << v);
-            }
-        };
-        expand(expand, k == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << k) - 1, val(s));
         std::vector<int> out{s};
-        for (std::uint64_t m = best_set; m; m &= m - 1) out.push_back(cand[std::countr_zero(m)]);
+        for (std::uint64_t m = heaviest_clique(adj, w, clique_search_nodes); m; m &= m - 1)
+            out.push_back(cand[std::countr_zero(m)]);
         return out;
     }
 
