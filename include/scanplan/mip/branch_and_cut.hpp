@@ -16,6 +16,7 @@
 #include "detail/knapsack_cover.hpp"
 #include "detail/node_queue.hpp"
 #include "detail/search_node.hpp"
+#include "detail/zero_half.hpp"
 #include "heuristics.hpp"
 #include "node_domain.hpp"
 #include "options.hpp"
@@ -90,6 +91,7 @@ public:
             knapsacks_ = detail::knapsack_cover_separator(prob_, lo, up, is_int_);
             cmir_ = detail::cmir_separator(prob_, lo, up, is_int_);
             if (opt_.clique_cuts) cliques_ = detail::clique_separator(prob_, lo, up, is_int_);
+            if (opt_.zero_half_cuts) zero_half_ = detail::zero_half_separator(prob_, lo, up, is_int_);
         }
         locks_ = compute_locks(prob_);
         integral_objective_ = has_integral_objective(prob_, is_int_);
@@ -568,6 +570,7 @@ private:
     detail::knapsack_cover_separator knapsacks_;
     detail::cmir_separator cmir_;
     detail::clique_separator cliques_;
+    detail::zero_half_separator zero_half_;
     pseudocost_table pseudocosts_;
 
     detail::node_queue<node> queue_;
@@ -589,7 +592,7 @@ private:
     termination status_ = termination::not_solved;
     mip_statistics stats_{};
     search_log log_;
-    cut_loop<Lp> cut_loop_{opt_, is_int_, pool_, separation_, knapsacks_, cmir_, cliques_, stats_}; ///< after the members it references
+    cut_loop<Lp> cut_loop_{opt_, is_int_, pool_, separation_, knapsacks_, cmir_, cliques_, zero_half_, stats_}; ///< after the members it references
 };
 
 } // namespace scanplan::mip

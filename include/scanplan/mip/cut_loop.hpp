@@ -1,5 +1,5 @@
 // The cut loop of one node: solve the LP, enforce lazy constraints at integral points, separate cuts
-// (Gomory cuts at the root, knapsack covers, c-MIR) at fractional ones, until nothing is added.
+// (Gomory cuts at the root, cliques, knapsack covers, c-MIR, zero-half) at fractional ones, until nothing is added.
 #pragma once
 
 #include "../core/error.hpp"
@@ -11,6 +11,7 @@
 #include "detail/cmir.hpp"
 #include "detail/gomory.hpp"
 #include "detail/knapsack_cover.hpp"
+#include "detail/zero_half.hpp"
 #include "options.hpp"
 #include "separation.hpp"
 
@@ -34,9 +35,10 @@ class cut_loop {
 public:
     cut_loop(const mip_options& opt, const std::vector<char>& is_int, cut_pool& pool, separation& sep,
              const detail::knapsack_cover_separator& knapsacks, const detail::cmir_separator& cmir,
-             const detail::clique_separator& cliques, mip_statistics& stats)
+             const detail::clique_separator& cliques, const detail::zero_half_separator& zero_half,
+             mip_statistics& stats)
         : opt_(opt), is_int_(is_int), pool_(pool), sep_(sep), knapsacks_(knapsacks), cmir_(cmir), cliques_(cliques),
-          stats_(stats) {}
+          zero_half_(zero_half), stats_(stats) {}
 
     /// Solves the LP at the current bounds with separation rounds (opt.root_cut_rounds at depth 0,
     /// opt.node_cut_rounds elsewhere, fewer on tailing off). Stops early once the LP reaches
@@ -81,6 +83,8 @@ public:
                 if (opt_.cmir_cuts &&
                     (depth == 0 || (stats_.cmir_tree < opt_.cmir_tree_cuts && cmir_misses_ < opt_.cmir_tree_misses)))
                     added += cmir_round(lp, pt.x, depth); // so does this
+                if (opt_.zero_half_cuts && (depth == 0 || stats_.zero_half_tree < opt_.zero_half_tree_cuts))
+                    added += zero_half_round(lp, pt.x, depth); // and this
                 ++rounds;
                 if (depth == 0 && opt_.log.enabled(log_level::detail)) {
                     char buf[160];
@@ -166,6 +170,12 @@ private:
         return added;
     }
 
+    int zero_half_round(Lp& lp, const std::vector<double>& x, int depth) {
+        if (zero_half_.empty()) return 0;
+        return admit_family(lp, zero_half_.separate(x, opt_.zero_half_per_round), x, depth, stats_.zero_half,
+                            stats_.zero_half_tree);
+    }
+
     const mip_options& opt_;
     const std::vector<char>& is_int_;
     cut_pool& pool_;
@@ -173,6 +183,7 @@ private:
     const detail::knapsack_cover_separator& knapsacks_;
     const detail::cmir_separator& cmir_;
     const detail::clique_separator& cliques_;
+    const detail::zero_half_separator& zero_half_;
     mip_statistics& stats_;
     bool empty_infeasible_ = false;
     int cmir_misses_ = 0; ///< c-MIR rounds below the root in a row that added no cut

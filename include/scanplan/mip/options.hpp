@@ -35,6 +35,9 @@ struct mip_options {
     int cmir_per_round = 50;         ///< at most this many c-MIR cuts per round
     int cmir_tree_cuts = 20;         ///< below the root, c-MIR rounds stop once this many were added there (0: root only)
     int cmir_tree_misses = 10;       ///< ... or once this many c-MIR rounds in a row there added none
+    bool zero_half_cuts = false;     ///< zero-half ({0,1/2}-Chvatal-Gomory) cuts from the model's integer rows
+    int zero_half_per_round = 50;    ///< at most this many zero-half cuts per round
+    int zero_half_tree_cuts = 100;   ///< below the root, zero-half rounds stop once this many were added there (0: root only)
 
     int best_estimate_interval = 0; ///< with an incumbent, every k-th node by best estimate (0: only before the first)
     int reliability = 4;             ///< pseudocost observations that make a variable reliable
@@ -60,7 +63,7 @@ struct mip_options {
 struct mip_statistics {
     std::int64_t nodes = 0;
     std::int64_t lp_iterations = 0;
-    std::int64_t cuts = 0;          ///< cut rows added to the LP (separators, Gomory, knapsack covers, c-MIR)
+    std::int64_t cuts = 0;          ///< cut rows added to the LP (separators, Gomory, knapsack covers, cliques, c-MIR, zero-half)
     std::int64_t lazy = 0;          ///< lazy constraint rows added by enforce()
     std::int64_t gomory = 0;          ///< of `cuts`: Gomory mixed-integer cuts
     std::int64_t knapsack_covers = 0; ///< of `cuts`: lifted knapsack cover cuts
@@ -69,6 +72,8 @@ struct mip_statistics {
     std::int64_t clique_tree = 0;     ///< of `cliques`: added below the root
     std::int64_t cmir = 0;            ///< of `cuts`: complemented mixed-integer rounding cuts
     std::int64_t cmir_tree = 0;       ///< of `cmir`: added below the root
+    std::int64_t zero_half = 0;       ///< of `cuts`: zero-half cuts
+    std::int64_t zero_half_tree = 0;  ///< of `zero_half`: added below the root
     std::int64_t strong_branchings = 0;
     std::int64_t incumbents = 0;
     std::int64_t reduced_cost_fixings = 0;
