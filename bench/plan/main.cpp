@@ -7,6 +7,7 @@
 //        scanplan_bench_plan --proof [--time-limit S] [--methods a,b] [--redundancy K] [SCENE.geojson ...]
 //   only the proof table: per scene and method, each run in a child process (its peak memory):
 //   standpoints and bound, tour and bound, proven gap, OneStep's root gap, live candidates and pairs, nodes, seconds
+//   --zero-half (any table): zero-half cuts in the count level (plan_options::zero_half_cuts)
 // Every plan either table reports is checked against the scene's definition by the tests'
 // independent checks (tests/support/plan_checks.hpp); the "checks" column counts what failed.
 #include <scanplan/geometry/compute_scene_geometry.hpp>
@@ -17,6 +18,9 @@
 #include <scanplan/scan/planner.hpp>
 
 #include "../../tests/support/plan_checks.hpp"
+
+/// --zero-half: plan_options::zero_half_cuts of every run.
+static bool count_zero_half_cuts = false;
 
 #include <algorithm>
 #include <cmath>
@@ -75,6 +79,7 @@ void tolerance_table(const std::vector<std::string>& files, const std::vector<do
             const std::size_t rows = scanplan::geometry::tolerance_rows(g.segments, t).size();
             const std::size_t reduced = scanplan::scan::detail::reduced_rows(scanplan::geometry::tolerance_rows(g.segments, t)).size();
             scanplan::scan::plan_options opt;
+            opt.zero_half_cuts = count_zero_half_cuts;
             opt.method = scanplan::scan::plan_method::twostep;
             opt.closed_tour = s.planning.closed_tour; // the scene file's tour
             opt.lim.time = scanplan::budget::after_seconds(time_limit);
@@ -163,6 +168,7 @@ void proof_table(const std::vector<std::string>& files, const std::vector<std::s
         std::vector<proof_figures> runs;
         for (const auto& m : methods) {
             scanplan::scan::plan_options opt;
+            opt.zero_half_cuts = count_zero_half_cuts;
             opt.method = scanplan::scan::parse_method(m);
             opt.closed_tour = s.planning.closed_tour;
             opt.lim.time = scanplan::budget::after_seconds(time_limit);
@@ -198,7 +204,7 @@ const char* usage =
     "       scanplan_bench_plan --tolerances 0,0.02,0.05 [--time-limit S] [--max-candidates N] [SCENE.geojson ...]\n"
     "       scanplan_bench_plan --proof [--time-limit S] [--methods a,b] [--redundancy K] [SCENE.geojson ...]\n"
     "  methods: twostep, onestep, localsearch, ls+onestep (the default four) and auto; without scenes,\n"
-    "  every scene of tests/data/scenes up to N candidates (660)\n";
+    "  every scene of tests/data/scenes up to N candidates (660); --zero-half: zero-half cuts in the count level\n";
 
 int run(int argc, char** argv) {
     double time_limit = 600.0;
@@ -213,6 +219,10 @@ int run(int argc, char** argv) {
         }
         if (std::strcmp(argv[k], "--proof") == 0) {
             proof = true;
+            continue;
+        }
+        if (std::strcmp(argv[k], "--zero-half") == 0) {
+            count_zero_half_cuts = true;
             continue;
         }
         if (std::strcmp(argv[k], "--time-limit") == 0 && k + 1 < argc) time_limit = std::stod(argv[++k]);
@@ -265,6 +275,7 @@ int run(int argc, char** argv) {
         std::vector<scanplan::scan::plan> plans;
         for (const auto& m : methods) {
             scanplan::scan::plan_options opt;
+            opt.zero_half_cuts = count_zero_half_cuts;
             opt.method = scanplan::scan::parse_method(m);
             opt.closed_tour = s.planning.closed_tour; // the scene file's tour
             opt.lim.time = scanplan::budget::after_seconds(time_limit);
@@ -301,6 +312,7 @@ int run(int argc, char** argv) {
         rows.emplace_back(name, std::vector<redundancy_cell>{});
         for (int k = 1; k <= max_redundancy; ++k) {
             scanplan::scan::plan_options opt;
+            opt.zero_half_cuts = count_zero_half_cuts;
             opt.method = scanplan::scan::plan_method::twostep;
             opt.lim.time = scanplan::budget::after_seconds(time_limit);
             opt.redundancy = k;

@@ -105,7 +105,7 @@ inline window_result improve_window(const geometry::scene_geometry& g, const std
     std::vector<int> start_chosen = start_window;
     for (int i = 0; i < num_fixed; ++i) start_chosen.push_back(i);
     std::sort(start_chosen.begin(), start_chosen.end());
-    level_options lo_opt{lim, {}, opt.seed};
+    level_options lo_opt{lim, {}, opt.seed, opt.zero_half_cuts};
     const level_result l1 = solve_cover_level(np, start_chosen, lo_opt);
     out.nodes += l1.nodes;
     if (!l1.has_solution) return out;

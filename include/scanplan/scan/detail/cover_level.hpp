@@ -33,6 +33,7 @@ inline level_result solve_cover_level(const network_problem& np, const std::vect
                                       const level_options& o, bool greedy_heuristic = false) {
     cover_model cm = build_cover_level(np);
     solve_options so = solve_options_for(o);
+    so.mip.zero_half_cuts = o.zero_half_cuts;
     network_separators seps(np, cm.network);
     seps.attach(so);
     if (greedy_heuristic) so.add_heuristic(greedy_cover_heuristic(np, cm.network, cm.m.num_vars()));

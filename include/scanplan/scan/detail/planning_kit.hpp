@@ -101,7 +101,7 @@ inline level_result fewest_standpoints(const geometry::scene_geometry& g, const 
         const std::vector<double> ones(static_cast<std::size_t>(np.nodes), 1.0);
         s = np.redundancy >= 2 ? greedy_redundant_cover(np, ones) : greedy_cover(np, ones);
     }
-    level_options lo{rest, opt.log, opt.seed};
+    level_options lo{rest, opt.log, opt.seed, opt.zero_half_cuts};
     level_result r = solve_cover_level(np, s, lo, greedy_heuristic);
     r.nodes += bound_nodes;
     return r;
