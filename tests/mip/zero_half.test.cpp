@@ -188,6 +188,38 @@ TEST_CASE("every zero-half cut holds at every feasible point and is violated at 
     CHECK(counts.cuts > 300);
 }
 
+TEST_CASE("rounds of cuts from the model's rows and the earlier cuts (higher rank) hold at every feasible point") {
+    // The LP of each round holds the earlier rounds' cuts, and they are extra rows of the separation
+    // (as the cut loop passes the LP's cut rows), so later cuts can be of rank 2 and more.
+    std::mt19937 rng(4242);
+    int later_cuts = 0;
+    for (int trial = 0; trial < 1200; ++trial) {
+        lp::lp_problem p = trial % 2 == 0 ? random_set_cover(rng) : random_integer_problem(rng);
+        CAPTURE(trial);
+        const auto is_int = integer_mask(p);
+        const mip::detail::zero_half_separator sep(p, p.col_lower, p.col_upper, is_int);
+        const auto points = feasible_points(p);
+        for (double& c : p.cost) c = uniform(rng, trial % 2 == 0 ? 1 : -6, 6);
+        std::vector<mip::detail::zero_half_row> extra;
+        for (int round = 0; round < 6; ++round) {
+            lp::simplex_solver lp(p, {});
+            if (lp.solve() != termination::optimal) break;
+            const std::vector<double> x = lp.primal();
+            const auto cuts = sep.separate(x, 20, extra);
+            if (cuts.empty()) break;
+            for (const mip::cut& c : cuts) {
+                CHECK(c.violation(x) > mip::detail::zero_half_settings{}.min_violation);
+                for (const auto& y : points) REQUIRE(c.activity(y) <= c.upper + 1e-9);
+                if (round > 0) ++later_cuts;
+                sep.append_rows_of(c, extra);
+                p.add_row(c.lower, c.upper, c.index, c.value);
+            }
+        }
+    }
+    MESSAGE(later_cuts << " cuts after the first round");
+    CHECK(later_cuts > 150);
+}
+
 TEST_CASE("the odd cycle of a set cover: x1 + x2 >= 1, x2 + x3 >= 1, x1 + x3 >= 1 give x1 + x2 + x3 >= 2") {
     lp::lp_problem p;
     for (const char* name : {"x1", "x2", "x3"}) p.add_column(1, 0, 1, {}, {}, name, lp::var_kind::integer);

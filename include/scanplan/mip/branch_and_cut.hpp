@@ -91,7 +91,7 @@ public:
             knapsacks_ = detail::knapsack_cover_separator(prob_, lo, up, is_int_);
             cmir_ = detail::cmir_separator(prob_, lo, up, is_int_);
             if (opt_.clique_cuts) cliques_ = detail::clique_separator(prob_, lo, up, is_int_);
-            if (opt_.zero_half_cuts) zero_half_ = detail::zero_half_separator(prob_, lo, up, is_int_);
+            zero_half_ = detail::zero_half_separator(prob_, lo, up, is_int_); // O(nonzeros): built even when off
         }
         locks_ = compute_locks(prob_);
         integral_objective_ = has_integral_objective(prob_, is_int_);

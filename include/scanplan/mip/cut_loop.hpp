@@ -170,9 +170,22 @@ private:
         return added;
     }
 
+    /// Zero-half cuts from the model's integer rows and (zero_half_pool_rows) the integer cut and lazy rows
+    /// now in the LP, whose zero-half rows are computed once per pool entry.
     int zero_half_round(Lp& lp, const std::vector<double>& x, int depth) {
-        if (zero_half_.empty()) return 0;
-        return admit_family(lp, zero_half_.separate(x, opt_.zero_half_per_round), x, depth, stats_.zero_half,
+        std::vector<detail::zero_half_row> extra;
+        if (opt_.zero_half_pool_rows) {
+            const auto& entries = pool_.entries();
+            for (std::size_t id = pool_zero_half_rows_.size(); id < entries.size(); ++id) {
+                pool_zero_half_rows_.emplace_back();
+                zero_half_.append_rows_of(entries[id].row, pool_zero_half_rows_.back());
+            }
+            for (std::size_t id = 0; id < entries.size(); ++id)
+                if (entries[id].lp_row >= 0)
+                    extra.insert(extra.end(), pool_zero_half_rows_[id].begin(), pool_zero_half_rows_[id].end());
+        }
+        if (zero_half_.empty() && extra.empty()) return 0;
+        return admit_family(lp, zero_half_.separate(x, opt_.zero_half_per_round, extra), x, depth, stats_.zero_half,
                             stats_.zero_half_tree);
     }
 
@@ -187,6 +200,7 @@ private:
     mip_statistics& stats_;
     bool empty_infeasible_ = false;
     int cmir_misses_ = 0; ///< c-MIR rounds below the root in a row that added no cut
+    std::vector<std::vector<detail::zero_half_row>> pool_zero_half_rows_; ///< by pool entry: its zero-half rows
 };
 
 } // namespace scanplan::mip

@@ -127,7 +127,7 @@ public:
     /// The integer rows of p (each finite side) under the global bounds lo, up (integer columns rounded).
     zero_half_separator(const lp::lp_problem& p, std::span<const double> lo, std::span<const double> up,
                         std::span<const char> is_int, zero_half_settings settings = {})
-        : settings_(settings), lo_(lo.begin(), lo.end()), up_(up.begin(), up.end()) {
+        : settings_(settings), lo_(lo.begin(), lo.end()), up_(up.begin(), up.end()), is_int_(is_int.begin(), is_int.end()) {
         const int m = p.num_rows(), n = p.num_cols();
         std::vector<std::vector<int>> rcol(m);
         std::vector<std::vector<double>> rval(m);
@@ -154,11 +154,29 @@ public:
     bool empty() const { return rows_.empty(); }
     const std::vector<zero_half_row>& rows() const { return rows_; }
 
-    /// At most max_cuts zero-half cuts violated by x by more than settings.min_violation, most efficacious first.
-    std::vector<cut> separate(std::span<const double> x, int max_cuts) const {
+    /// The zero-half rows of a globally valid row  lower <= a'x <= upper  (a cut or lazy row of the LP): each
+    /// finite side that is integral on integer columns, appended to `out`.
+    void append_rows_of(const cut& c, std::vector<zero_half_row>& out) const {
+        zero_half_row r;
+        if (std::isfinite(c.upper) && zero_half_detail::integral_row(c.index, c.value, c.upper, lo_, up_, is_int_, r))
+            out.push_back(r);
+        if (std::isfinite(c.lower)) {
+            std::vector<double> neg(c.value.begin(), c.value.end());
+            for (double& v : neg) v = -v;
+            if (zero_half_detail::integral_row(c.index, neg, -c.lower, lo_, up_, is_int_, r)) out.push_back(r);
+        }
+    }
+
+    /// At most max_cuts zero-half cuts violated by x by more than settings.min_violation, most efficacious first,
+    /// from the problem's rows and the globally valid `extra` rows (e.g. append_rows_of the LP's cuts).
+    std::vector<cut> separate(std::span<const double> x, int max_cuts, std::span<const zero_half_row> extra = {}) const {
         using zero_half_detail::bitset;
         std::vector<cut> cuts;
-        if (rows_.empty() || max_cuts <= 0) return cuts;
+        if ((rows_.empty() && extra.empty()) || max_cuts <= 0) return cuts;
+        std::vector<const zero_half_row*> source;
+        source.reserve(rows_.size() + extra.size());
+        for (const zero_half_row& r : rows_) source.push_back(&r);
+        for (const zero_half_row& r : extra) source.push_back(&r);
         const double max_weight = 1.0 - 2.0 * settings_.min_violation;
         const int n = static_cast<int>(lo_.size());
 
@@ -167,8 +185,8 @@ public:
         std::vector<int> bit(n, -1);
         std::vector<char> seen(n, 0);
         std::vector<int> frac_cols; // bit index -> column
-        for (const zero_half_row& r : rows_)
-            for (int j : r.col) {
+        for (const zero_half_row* r : source)
+            for (int j : r->col) {
                 if (seen[j]) continue;
                 seen[j] = 1;
                 const double dl = x[j] - lo_[j], du = up_[j] - x[j];
@@ -197,8 +215,8 @@ public:
         };
         std::vector<reduced> red;
         std::unordered_map<std::uint64_t, std::vector<int>> by_hash;
-        for (int s = 0; s < static_cast<int>(rows_.size()); ++s) {
-            const zero_half_row& r = rows_[s];
+        for (int s = 0; s < static_cast<int>(source.size()); ++s) {
+            const zero_half_row& r = *source[s];
             double act = 0.0;
             for (std::size_t k = 0; k < r.col.size(); ++k) act += static_cast<double>(r.coef[k]) * x[r.col[k]];
             const double slack = std::max(0.0, static_cast<double>(r.rhs) - act);
@@ -262,9 +280,9 @@ public:
         auto consider = [&](const combo& c) {
             if (!c.odd_rhs || !(c.slack < max_weight) || !(weight(c) < max_weight)) return;
             if (!tried.insert(c.members.hash()).second) return;
-            std::vector<int> sources;
-            c.members.for_each([&](int t) { sources.push_back(red[t].source); });
-            if (auto cu = cut_of(sources, x)) {
+            std::vector<const zero_half_row*> rows;
+            c.members.for_each([&](int t) { rows.push_back(source[red[t].source]); });
+            if (auto cu = cut_of(rows, x)) {
                 if (!emitted.insert(cu->fingerprint()).second) return;
                 score.push_back(cu->efficacy(x));
                 cuts.push_back(std::move(*cu));
@@ -313,15 +331,14 @@ public:
         return best;
     }
 
-    /// The cut of the source rows `sources` (each once): their sum, plus for each column with an odd
-    /// coefficient the bound row of its nearer bound at x, halved and rounded down. Nothing unless every
-    /// coefficient of the sum is even, its right-hand side odd, and x violates the cut by more than
-    /// settings.min_violation.
-    std::optional<cut> cut_of(std::span<const int> sources, std::span<const double> x) const {
+    /// The cut of `rows` (each once): their sum, plus for each column with an odd coefficient the bound row
+    /// of its nearer bound at x, halved and rounded down. Nothing unless every coefficient of the sum is
+    /// even, its right-hand side odd, and x violates the cut by more than settings.min_violation.
+    std::optional<cut> cut_of(std::span<const zero_half_row* const> rows, std::span<const double> x) const {
         std::unordered_map<int, std::int64_t> sum;
         std::int64_t rhs = 0;
-        for (int s : sources) {
-            const zero_half_row& r = rows_[s];
+        for (const zero_half_row* row : rows) {
+            const zero_half_row& r = *row;
             for (std::size_t k = 0; k < r.col.size(); ++k) sum[r.col[k]] += r.coef[k];
             rhs += r.rhs;
         }
@@ -358,6 +375,7 @@ private:
     zero_half_settings settings_{};
     std::vector<zero_half_row> rows_;
     std::vector<double> lo_, up_;
+    std::vector<char> is_int_;
 };
 
 } // namespace scanplan::mip::detail
