@@ -7,7 +7,7 @@
 //        scanplan_bench_plan --proof [--time-limit S] [--methods a,b] [--redundancy K] [SCENE.geojson ...]
 //   only the proof table: per scene and method, each run in a child process (its peak memory):
 //   standpoints and bound, tour and bound, proven gap, OneStep's root gap, live candidates and pairs, nodes, seconds
-//   --zero-half (any table): zero-half cuts in the count level (plan_options::zero_half_cuts)
+//   --zero-half on|off (any table): zero-half cuts in the count level (plan_options::zero_half_cuts, default on)
 // Every plan either table reports is checked against the scene's definition by the tests'
 // independent checks (tests/support/plan_checks.hpp); the "checks" column counts what failed.
 #include <scanplan/geometry/compute_scene_geometry.hpp>
@@ -19,8 +19,8 @@
 
 #include "../../tests/support/plan_checks.hpp"
 
-/// --zero-half: plan_options::zero_half_cuts of every run.
-static bool count_zero_half_cuts = false;
+/// --zero-half on|off: plan_options::zero_half_cuts of every run.
+static bool count_zero_half_cuts = scanplan::scan::plan_options{}.zero_half_cuts;
 
 #include <algorithm>
 #include <cmath>
@@ -204,7 +204,7 @@ const char* usage =
     "       scanplan_bench_plan --tolerances 0,0.02,0.05 [--time-limit S] [--max-candidates N] [SCENE.geojson ...]\n"
     "       scanplan_bench_plan --proof [--time-limit S] [--methods a,b] [--redundancy K] [SCENE.geojson ...]\n"
     "  methods: twostep, onestep, localsearch, ls+onestep (the default four) and auto; without scenes,\n"
-    "  every scene of tests/data/scenes up to N candidates (660); --zero-half: zero-half cuts in the count level\n";
+    "  every scene of tests/data/scenes up to N candidates (660); --zero-half on|off: zero-half cuts in the count level (on)\n";
 
 int run(int argc, char** argv) {
     double time_limit = 600.0;
@@ -221,8 +221,9 @@ int run(int argc, char** argv) {
             proof = true;
             continue;
         }
-        if (std::strcmp(argv[k], "--zero-half") == 0) {
-            count_zero_half_cuts = true;
+        if (std::strcmp(argv[k], "--zero-half") == 0 && k + 1 < argc &&
+            (std::strcmp(argv[k + 1], "on") == 0 || std::strcmp(argv[k + 1], "off") == 0)) {
+            count_zero_half_cuts = std::strcmp(argv[++k], "on") == 0;
             continue;
         }
         if (std::strcmp(argv[k], "--time-limit") == 0 && k + 1 < argc) time_limit = std::stod(argv[++k]);

@@ -37,8 +37,8 @@ struct mip_options {
     int cmir_tree_misses = 10;       ///< ... or once this many c-MIR rounds in a row there added none
     bool zero_half_cuts = false;     ///< zero-half ({0,1/2}-Chvatal-Gomory) cuts from the model's integer rows
     int zero_half_per_round = 50;    ///< at most this many zero-half cuts per round
-    int zero_half_tree_cuts = 100;   ///< below the root, zero-half rounds stop once this many were added there (0: root only)
-    bool zero_half_pool_rows = true; ///< ... also from the integer cut and lazy rows in the LP (cuts of higher rank)
+    int zero_half_tree_cuts = 0;     ///< below the root, zero-half rounds stop once this many were added there (0: root only)
+    bool zero_half_pool_rows = false; ///< ... also from the integer cut and lazy rows in the LP (cuts of higher rank)
 
     int best_estimate_interval = 0; ///< with an incumbent, every k-th node by best estimate (0: only before the first)
     int reliability = 4;             ///< pseudocost observations that make a variable reliable
