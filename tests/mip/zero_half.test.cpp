@@ -289,6 +289,8 @@ TEST_CASE("branch-and-cut with zero-half cuts matches brute force on random set 
         mip::mip_options o;
         o.presolve = trial % 4 < 2;
         o.zero_half_cuts = true;
+        o.zero_half_pool_rows = trial % 3 != 2; // cuts of higher rank too
+        o.zero_half_tree_cuts = trial % 5 < 3 ? 100 : 0;
         o.gomory_cuts = trial % 3 == 0;
         mip::branch_and_cut<> bc(p, o);
         const termination t = bc.solve();
