@@ -16,6 +16,7 @@
 #include "detail/knapsack_cover.hpp"
 #include "detail/node_queue.hpp"
 #include "detail/search_node.hpp"
+#include "feasibility_pump.hpp"
 #include "heuristics.hpp"
 #include "node_domain.hpp"
 #include "options.hpp"
@@ -23,6 +24,7 @@
 #include "presolve.hpp"
 #include "pseudocosts.hpp"
 #include "reduced_cost_fixing.hpp"
+#include "rens.hpp"
 #include "search_log.hpp"
 #include "separation.hpp"
 #include "separator.hpp"
@@ -55,6 +57,7 @@ concept mip_lp = requires(L& lp, const L& clp, int j, double v, std::span<const 
     { clp.get_basis() } -> std::same_as<lp::basis>;
     lp.set_basis(b);
     lp.set_col_bounds(j, v, v);
+    lp.set_cost(j, v);
     { lp.add_row(v, v, idx, val) } -> std::convertible_to<int>;
     { clp.num_rows() } -> std::convertible_to<int>;
     { clp.iterations() } -> std::convertible_to<std::int64_t>;
@@ -219,6 +222,7 @@ private:
         ++stats_.incumbents;
         last_source_ = source;
         log_line('*', false);
+        if (opt_.on_incumbent) opt_.on_incumbent(incumbent_, source);
         return true;
     }
 
@@ -258,10 +262,20 @@ private:
     }
 
     // ---------------------------------------------------------------- heuristics
-    /// Rounding, the user heuristics and (every dive_every nodes) a dive; returns whether it dived.
+    /// Rounding, the feasibility pump and RENS/RINS (mip_options::pump_rounds, rens_node_limit), the user
+    /// heuristics and (every dive_every nodes) a dive; returns whether it dived.
     bool run_heuristics(const node& nd) {
         if (opt_.rounding_heuristic)
             if (auto r = lock_rounding(x_, is_int_, locks_, opt_.tol.integrality)) try_incumbent(std::move(*r), "rounding");
+        if (nd.depth == 0 && !has_solution() && opt_.pump_rounds > 0) run_pump();
+        if (opt_.rens_node_limit > 0) {
+            if (nd.depth == 0) {
+                run_submip(false);
+                if (has_solution()) run_submip(true);
+            } else if (opt_.rens_every > 0 && stats_.nodes % opt_.rens_every == 0) {
+                run_submip(has_solution());
+            }
+        }
         if (!heuristics_.empty()) {
             heuristic_context ctx{x_, incumbent_, incumbent_.empty() ? lp::inf : sense_ * incumbent_value_, nd.depth};
             std::vector<std::vector<double>> proposals;
@@ -280,6 +294,90 @@ private:
                         },
                         rule);
         return true;
+    }
+
+    /// The objective feasibility pump (at the root) on an LP of its own: the problem's rows and the root LP's cuts
+    /// at the node's bounds, solved by the primal simplex (the pump changes only costs), restarted after each solution it finds with an
+    /// objective row that asks for a better one, and (while there is none) with another seed after pump_stage_rounds;
+    /// every rounding it proposes is checked by try_incumbent.
+    void run_pump() {
+        lp::simplex_options lo = opt_.lp;
+        lo.algorithm = lp::simplex_algorithm::primal;
+        Lp lp(prob_, lo);
+        for (int j = 0; j < n_; ++j) lp.set_col_bounds(j, domain_.lo(j), domain_.up(j));
+        for (const auto& e : pool_.entries()) // the cuts in the root LP (valid everywhere): a tighter pump LP
+            if (e.lp_row >= 0) lp.add_row(e.row.lower, e.row.upper, e.row.index, e.row.value);
+        pump_settings ps;
+        ps.max_rounds = opt_.pump_rounds;
+        ps.seed = opt_.seed;
+        const budget time = opt_.lim.time.share(opt_.pump_time_share);
+        const std::int64_t cap = std::max<std::int64_t>(1000, 20 * lp.num_rows());
+        std::vector<int> obj_cols;
+        std::vector<double> obj_vals;
+        for (int j = 0; j < n_; ++j)
+            if (prob_.cost[j] != 0) {
+                obj_cols.push_back(j);
+                obj_vals.push_back(prob_.cost[j]);
+            }
+        int obj_row = -1;
+        for (int left = opt_.pump_rounds; left > 0 && !time.exhausted();) {
+            bool found = false;
+            ps.max_rounds = std::min(left, opt_.pump_stage_rounds);
+            const int solves = feasibility_pump(
+                lp, prob_, is_int_, domain_.lower(), domain_.upper(), x_, opt_.tol.integrality, ps, time,
+                [&] {
+                    auto& l = lp.options().lim;
+                    l.time = time;
+                    l.iteration_limit = cap;
+                    const termination t = lp.solve();
+                    stats_.lp_iterations += lp.iterations();
+                    return t;
+                },
+                [&](const std::vector<double>& y) {
+                    if (!separation_.check(y) || !try_incumbent(y, "pump")) return false;
+                    ++stats_.heuristic_solutions_pump;
+                    return found = true;
+                });
+            stats_.pump_lp_solves += solves;
+            left -= std::max(solves, 1);
+            ++ps.seed;
+            if (!found && solves < ps.max_rounds) break; // the LP failed (infeasible with the objective row), or time is up
+            if (!found && has_solution()) break;           // no better one in a whole stage
+            if (!found) continue;                          // none yet: a new start with another seed
+            if (obj_cols.empty() || !std::isfinite(cutoff())) break;
+            const double rhs = cutoff() - prob_.objective_offset;
+            if (obj_row < 0)
+                obj_row = lp.add_row(-lp::inf, rhs, obj_cols, obj_vals);
+            else
+                lp.set_row_bounds(obj_row, -lp::inf, rhs);
+        }
+    }
+
+    /// RENS (rins false) or RINS: a sub-MIP (a driver of its own, without sub-MIPs) on the problem with the
+    /// integral part of the LP point fixed (RINS: where it agrees with the incumbent); its solution is only a
+    /// proposal, checked by try_incumbent like any other. Skipped with separators: the sub-MIP does not know their families.
+    void run_submip(bool rins) {
+        if (!separation_.empty()) return;
+        rens_neighbourhood nb = // within the node's bounds: a subset of the problem's, so its points are the problem's
+            rens_subproblem(prob_, is_int_, x_, domain_.lower(), domain_.upper(), opt_.tol.integrality,
+                            rins ? std::span<const double>(incumbent_) : std::span<const double>());
+        if (nb.integers == 0 || nb.fixed_fraction() < opt_.rens_min_fixed) return;
+        ++stats_.submip_runs;
+        mip_options so = opt_;
+        so.rens_node_limit = 0;
+        so.pump_rounds = 0;
+        so.presolve = true; // removes the fixed columns (the search may run unpresolved: the inner driver of run_presolved)
+        so.log = {};
+        so.on_incumbent = nullptr;
+        so.lim.node_limit = opt_.rens_node_limit;
+        so.lim.time = opt_.lim.time.share(opt_.rens_time_share);
+        branch_and_cut<Lp> sub(std::move(nb.sub), so);
+        if (has_solution()) sub.add_start(incumbent_); // kept only when inside the neighbourhood
+        sub.solve();
+        stats_.submip_nodes += sub.statistics().nodes;
+        stats_.lp_iterations += sub.statistics().lp_iterations;
+        if (sub.has_solution() && try_incumbent(sub.solution(), rins ? "rins" : "rens"))
+            ++(rins ? stats_.heuristic_solutions_rins : stats_.heuristic_solutions_rens);
     }
 
     // ---------------------------------------------------------------- search
@@ -506,6 +604,7 @@ private:
         }
         mip_options io = opt_;
         io.presolve = false;
+        io.on_incumbent = nullptr; // the inner incumbents are in the reduced columns
         branch_and_cut<Lp> inner(red, io);
         if (has_solution()) inner.add_start(pre.reduce(incumbent_));
         const termination t = inner.solve();

@@ -1,5 +1,5 @@
-// Primal heuristics of the branch-and-cut search: the user heuristic callback,
-// lock-based rounding, and fractional diving; every proposal is checked by the driver.
+// Primal heuristics of the branch-and-cut search: the user heuristic callback, lock-based rounding and
+// fractional diving (the pump and RENS/RINS have headers of their own); every proposal is checked by the driver.
 #pragma once
 
 #include "../core/status.hpp"

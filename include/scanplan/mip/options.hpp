@@ -8,6 +8,9 @@
 #include "../lp/simplex.hpp"
 
 #include <cstdint>
+#include <functional>
+#include <span>
+#include <string_view>
 
 namespace scanplan::mip {
 
@@ -55,6 +58,18 @@ struct mip_options {
     int dive_every = 25;             ///< run the diving heuristic every this many nodes (0: never)
     int dive_every_before_incumbent = 10; ///< ... this many while there is no incumbent (0: as dive_every)
     int dive_depth = 200;            ///< at most this many fixings per dive
+    int pump_rounds = 200;           ///< feasibility pump (mip/feasibility_pump.hpp) at the root without an incumbent: LP solves at most (0: off)
+    int pump_stage_rounds = 50;      ///< ... restarted (another seed) after this many without a solution, and after each solution
+    double pump_time_share = 0.25;   ///< ... for at most this share of the time left
+    int rens_node_limit = 500;       ///< RENS and RINS (mip/rens.hpp) sub-MIPs search at most this many nodes (0: neither runs)
+    double rens_min_fixed = 0.5;     ///< ... and run only when at least this fraction of the integer columns is fixed
+    double rens_time_share = 0.2;    ///< ... each for at most this share of the time left
+    int rens_every = 50;             ///< RENS at the root, then every this many nodes: RINS with an incumbent, else RENS (0: root only)
+
+    /// Called with each accepted incumbent (the columns of the problem solved) and what found it
+    /// ("rens", "diving", "lp", ...). With the presolve on, the search runs on the reduced problem
+    /// and only its final solution is reported here (source "presolved search").
+    std::function<void(std::span<const double> x, std::string_view source)> on_incumbent{};
 };
 
 struct mip_statistics {
@@ -72,6 +87,12 @@ struct mip_statistics {
     std::int64_t strong_branchings = 0;
     std::int64_t incumbents = 0;
     std::int64_t reduced_cost_fixings = 0;
+    std::int64_t submip_runs = 0;                ///< RENS and RINS sub-MIPs solved
+    std::int64_t submip_nodes = 0;               ///< nodes of those sub-MIPs (not in `nodes`)
+    std::int64_t heuristic_solutions_rens = 0;   ///< incumbents found by RENS
+    std::int64_t heuristic_solutions_rins = 0;   ///< incumbents found by RINS
+    std::int64_t pump_lp_solves = 0;             ///< LP solves of the feasibility pump
+    std::int64_t heuristic_solutions_pump = 0;   ///< incumbents found by the feasibility pump
     bool presolved = false;             ///< the search ran on the presolved problem (the counts below are set)
     int presolve_rows_removed = 0;
     int presolve_columns_removed = 0;
