@@ -1,5 +1,5 @@
-// Tests of mip/branch_and_cut.hpp: MIPLIB 3 optima from the published table
-// (proven), hierarchical objectives, statuses and starts (separators: separator.test.cpp).
+// Tests of mip/branch_and_cut.hpp: MIPLIB 3 optima from the published table (proven), hierarchical
+// objectives, statuses and starts, the pump and RENS/RINS against brute force (separators: separator.test.cpp).
 #include <doctest/doctest.h>
 
 #include <scanplan/io/mps.hpp>
@@ -11,6 +11,9 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <random>
+#include <span>
+#include <string_view>
 
 using namespace scanplan;
 
@@ -181,4 +184,121 @@ TEST_CASE("infeasible MIPs, starts and limits") {
         CHECK((t == termination::node_limit || t == termination::optimal));
         CHECK(bc.bound() <= 3089 + 1e-6);
     }
+}
+
+namespace {
+
+/// A small random integer program: 6 to 10 columns in [0, 1] or [0, 2], three to six rows with
+/// coefficients in -2..3 (a third of them equalities, as assignment rows are), costs in -5..5; the rows
+/// hold at a random point of the bounds (so most are feasible), with slack 0..2 on the inequalities.
+lp::lp_problem random_integer_program(std::mt19937& rng) {
+    std::uniform_int_distribution<int> cols(6, 10), rows(3, 6), coef(-2, 3), cost(-5, 5), coin(0, 2);
+    const int n = cols(rng), m = rows(rng);
+    lp::lp_problem p;
+    std::vector<std::vector<double>> a(m, std::vector<double>(n, 0.0));
+    std::vector<double> up(n), x0(n);
+    for (int j = 0; j < n; ++j) {
+        up[j] = coin(rng) == 0 ? 2.0 : 1.0;
+        x0[j] = std::uniform_int_distribution<int>(0, static_cast<int>(up[j]))(rng);
+    }
+    for (int i = 0; i < m; ++i) {
+        double b = 0;
+        for (int j = 0; j < n; ++j) {
+            a[i][j] = coef(rng);
+            b += a[i][j] * x0[j];
+        }
+        switch (coin(rng)) {
+        case 0: p.row_lower.push_back(b); p.row_upper.push_back(b); break;
+        case 1: p.row_lower.push_back(-lp::inf); p.row_upper.push_back(b + coin(rng)); break;
+        default: p.row_lower.push_back(b - coin(rng)); p.row_upper.push_back(lp::inf); break;
+        }
+    }
+    for (int j = 0; j < n; ++j) {
+        std::vector<int> r;
+        std::vector<double> v;
+        for (int i = 0; i < m; ++i)
+            if (a[i][j] != 0) {
+                r.push_back(i);
+                v.push_back(a[i][j]);
+            }
+        p.add_column(cost(rng), 0, up[j], r, v, "x" + std::to_string(j), lp::var_kind::integer);
+    }
+    return p;
+}
+
+/// Rows, bounds and integrality of p at x, checked here (not by the solver).
+bool feasible_for(const lp::lp_problem& p, std::span<const double> x) {
+    std::vector<double> ax(p.num_rows(), 0.0);
+    for (int j = 0; j < p.num_cols(); ++j) {
+        if (x[j] < p.col_lower[j] - 1e-9 || x[j] > p.col_upper[j] + 1e-9) return false;
+        if (p.col_kind[j] == lp::var_kind::integer && std::abs(x[j] - std::round(x[j])) > 1e-9) return false;
+        for (int k = p.matrix.start[j]; k < p.matrix.start[j + 1]; ++k) ax[p.matrix.index[k]] += p.matrix.value[k] * x[j];
+    }
+    for (int i = 0; i < p.num_rows(); ++i)
+        if (ax[i] < p.row_lower[i] - 1e-9 || ax[i] > p.row_upper[i] + 1e-9) return false;
+    return true;
+}
+
+/// The optimum over every integer point in the bounds (+inf when none is feasible).
+double brute_force_optimum(const lp::lp_problem& p) {
+    const int n = p.num_cols();
+    std::vector<double> x(n, 0.0);
+    double best = lp::inf;
+    for (;;) {
+        if (feasible_for(p, x)) best = std::min(best, mip::objective_at(p, x));
+        int j = 0;
+        while (j < n && x[j] >= p.col_upper[j]) x[j++] = 0.0;
+        if (j == n) return best;
+        x[j] += 1.0;
+    }
+}
+
+} // namespace
+
+TEST_CASE("feasibility pump, RENS and RINS on random integer programs: the brute-force optimum, every solution feasible") {
+    std::mt19937 rng(4242);
+    std::int64_t runs = 0;
+    std::int64_t reported[3] = {0, 0, 0}, counted[3] = {0, 0, 0}; // pump, rens, rins
+    for (int trial = 0; trial < 600; ++trial) {
+        CAPTURE(trial);
+        const lp::lp_problem p = random_integer_program(rng);
+        const double best = brute_force_optimum(p);
+        mip::mip_options o;
+        o.presolve = trial % 2 == 0; // with it, the heuristics run in the presolved search: counted, not reported
+        o.pump_rounds = (trial / 2) % 2 == 0 ? 200 : 0; // without the pump, RENS meets more problems without an incumbent
+        o.rens_min_fixed = trial % 3 == 0 ? 0.0 : 0.5;
+        o.gomory_cuts = trial % 5 != 0; // fewer cuts: more fractional roots
+        o.rounding_heuristic = false;   // it would often find the first incumbent before these run
+        std::int64_t got[3] = {0, 0, 0};
+        o.on_incumbent = [&](std::span<const double> x, std::string_view source) {
+            CHECK(feasible_for(p, x)); // checked here, whatever found it
+            if (source == "pump") ++got[0];
+            if (source == "rens") ++got[1];
+            if (source == "rins") ++got[2];
+        };
+        mip::branch_and_cut<> bc(p, o);
+        const termination t = bc.solve();
+        const auto& st = bc.statistics();
+        const std::int64_t stat[3] = {st.heuristic_solutions_pump, st.heuristic_solutions_rens, st.heuristic_solutions_rins};
+        runs += st.submip_runs;
+        for (int h = 0; h < 3; ++h) {
+            if (!o.presolve) CHECK(got[h] == stat[h]);
+            reported[h] += got[h];
+            counted[h] += stat[h];
+        }
+        if (!std::isfinite(best)) {
+            CHECK(t == termination::infeasible);
+            continue;
+        }
+        REQUIRE(t == termination::optimal);
+        CHECK(bc.objective() == doctest::Approx(best));
+        CHECK(bc.bound() == doctest::Approx(best));
+        CHECK(feasible_for(p, bc.solution()));
+    }
+    MESSAGE(runs << " sub-MIPs; incumbents (reported, counted): pump " << reported[0] << "/" << counted[0] << ", RENS "
+                 << reported[1] << "/" << counted[1] << ", RINS " << reported[2] << "/" << counted[2]);
+    CHECK(reported[0] > 0); // each heuristic finds solutions on some of them (so a broken one shows)
+    CHECK(reported[1] > 0);
+    CHECK(counted[0] > reported[0]); // ... in the presolved searches too
+    CHECK(counted[1] > reported[1]);
 }
