@@ -18,7 +18,7 @@ struct plan_options {
     limits lim{};
     logger log{};
     unsigned seed = 0;                   ///< LocalSearch order and LP perturbation (0: the defaults)
-    bool zero_half_cuts = true;          ///< zero-half cuts (mip_options::zero_half_cuts) in the count level's branch-and-cut
+    bool zero_half_cuts = false;         ///< zero-half cuts (mip_options::zero_half_cuts) in the count level's branch-and-cut (off: they change which optimal set level 1 returns, waterloo_a's TwoStep tour 454.79 -> 470.54 m, and prove no count)
     int ls_neighbours = 2;               ///< LocalSearch: np, the route neighbours optimized with each standpoint (even)
     int ls_iterations = 2;               ///< LocalSearch: i, passes over the shuffled standpoints
     int ls_restarts = 4;                 ///< LocalSearch: further runs of the i passes from the start, each shuffled anew, while time is left (best kept)

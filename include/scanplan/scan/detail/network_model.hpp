@@ -286,7 +286,7 @@ struct level_options {
     limits lim{};
     logger log{};
     unsigned seed = 0;
-    bool zero_half_cuts = true;  ///< the cover level's mip_options::zero_half_cuts (plan_options::zero_half_cuts)
+    bool zero_half_cuts = false; ///< the cover level's mip_options::zero_half_cuts (plan_options::zero_half_cuts)
 };
 
 inline solve_options solve_options_for(const level_options& o) {
