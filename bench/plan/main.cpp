@@ -7,7 +7,7 @@
 //        scanplan_bench_plan --proof [--time-limit S] [--methods a,b] [--redundancy K] [SCENE.geojson ...]
 //   only the proof table: per scene and method, each run in a child process (its peak memory):
 //   standpoints and bound, tour and bound, proven gap, OneStep's root gap, live candidates and pairs, nodes, seconds
-//   --zero-half on|off (any table): zero-half cuts in the count level (plan_options::zero_half_cuts, default on)
+//   --zero-half on|off (any table): zero-half cuts in the count level (plan_options::zero_half_cuts, default off)
 // Every plan either table reports is checked against the scene's definition by the tests'
 // independent checks (tests/support/plan_checks.hpp); the "checks" column counts what failed.
 #include <scanplan/geometry/compute_scene_geometry.hpp>
@@ -204,7 +204,7 @@ const char* usage =
     "       scanplan_bench_plan --tolerances 0,0.02,0.05 [--time-limit S] [--max-candidates N] [SCENE.geojson ...]\n"
     "       scanplan_bench_plan --proof [--time-limit S] [--methods a,b] [--redundancy K] [SCENE.geojson ...]\n"
     "  methods: twostep, onestep, localsearch, ls+onestep (the default four) and auto; without scenes,\n"
-    "  every scene of tests/data/scenes up to N candidates (660); --zero-half on|off: zero-half cuts in the count level (on)\n";
+    "  every scene of tests/data/scenes up to N candidates (660); --zero-half on|off: zero-half cuts in the count level (off)\n";
 
 int run(int argc, char** argv) {
     double time_limit = 600.0;

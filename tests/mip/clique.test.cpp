@@ -2,6 +2,7 @@
 // (enumerated), separation finds the triangle cut, and branch-and-cut with clique cuts matches brute force.
 #include <doctest/doctest.h>
 
+#include "../support/brute_force_mip.hpp"
 #include "../support/integer_mask.hpp"
 
 #include <scanplan/mip/branch_and_cut.hpp>
@@ -11,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <functional>
 #include <random>
 #include <vector>
 
@@ -19,6 +19,7 @@ using namespace scanplan;
 
 namespace {
 
+using test_support::feasible_points;
 using test_support::integer_mask;
 
 /// Random rows over binaries (and one bounded integer or continuous column now and then), with
@@ -55,26 +56,6 @@ lp::lp_problem random_binary_problem(std::mt19937& rng) {
     return p;
 }
 
-/// Every integer point of p within its bounds (continuous columns on a grid of 0.5) that satisfies the rows.
-std::vector<std::vector<double>> feasible_points(const lp::lp_problem& p) {
-    const int n = p.num_cols();
-    std::vector<std::vector<double>> out;
-    std::vector<double> x(n);
-    const auto is_int = integer_mask(p);
-    std::function<void(int)> rec = [&](int j) {
-        if (j == n) {
-            if (mip::satisfies_problem(p, is_int, x, 1e-9, 1e-9)) out.push_back(x);
-            return;
-        }
-        for (double v = p.col_lower[j]; v <= p.col_upper[j] + 1e-12; v += is_int[j] ? 1.0 : 0.5) {
-            x[j] = v;
-            rec(j + 1);
-        }
-    };
-    rec(0);
-    return out;
-}
-
 double literal_value(int lit, const std::vector<double>& x) { return (lit & 1) ? 1.0 - x[lit >> 1] : x[lit >> 1]; }
 
 } // namespace
@@ -89,7 +70,7 @@ TEST_CASE("every row clique holds at every feasible point of random binary probl
         CAPTURE(trial);
         const auto is_int = integer_mask(p);
         const mip::detail::clique_separator sep(p, p.col_lower, p.col_upper, is_int);
-        const auto points = feasible_points(p);
+        const auto points = feasible_points(p, 0.5);
         if (!points.empty()) ++problems_with_points;
         for (const auto& c : sep.cliques()) {
             ++cliques;
@@ -106,7 +87,7 @@ TEST_CASE("every row clique holds at every feasible point of random binary probl
         std::vector<double> y(p.num_cols());
         for (int j = 0; j < p.num_cols(); ++j) y[j] = std::uniform_real_distribution<double>(0, p.col_upper[j])(rng);
         for (const auto& cut : sep.separate(y, 50))
-            for (const auto& x : points) REQUIRE(cut.activity(x) <= cut.upper + 1e-9);
+            test_support::require_holds_at_every_point(cut, points);
     }
     MESSAGE(cliques << " row cliques (" << with_complement << " with complemented literals) on " << problems_with_points
                     << " problems with feasible points");
@@ -134,7 +115,7 @@ TEST_CASE("separated cliques are valid, maximal, and at least as violated as the
             y[j] = kind == 0 ? p.col_lower[j] : kind == 1 ? p.col_upper[j]
                                                           : std::uniform_real_distribution<double>(0, p.col_upper[j])(rng);
         }
-        const auto points = feasible_points(p);
+        const auto points = feasible_points(p, 0.5);
         const auto cuts = sep.separate(y, 1000);
         std::vector<int> binaries;
         for (int j = 0; j < n; ++j)
@@ -142,7 +123,7 @@ TEST_CASE("separated cliques are valid, maximal, and at least as violated as the
         double most_violated = 0.0;
         for (const auto& c : cuts) {
             ++separated;
-            for (const auto& x : points) REQUIRE(c.activity(x) <= c.upper + 1e-9);
+            test_support::require_holds_at_every_point(c, points);
             most_violated = std::max(most_violated, c.violation(y));
             std::vector<int> lits;
             for (std::size_t k = 0; k < c.index.size(); ++k) lits.push_back(2 * c.index[k] + (c.value[k] < 0 ? 1 : 0));
@@ -277,24 +258,10 @@ TEST_CASE("branch-and-cut with clique cuts matches brute force on random binary 
     for (int trial = 0; trial < 400; ++trial) {
         const lp::lp_problem p = random_binary_problem(rng);
         CAPTURE(trial);
-        bool continuous = false;
-        for (auto k : p.col_kind) continuous = continuous || k == lp::var_kind::continuous;
-        if (continuous) continue; // the enumeration below is exact for integer columns only
-        const auto points = feasible_points(p);
-        double best = lp::inf;
-        for (const auto& x : points) best = std::min(best, mip::objective_at(p, x));
+        if (!test_support::all_columns_integer(p)) continue; // the enumeration is exact for integer columns only
         mip::mip_options o;
         o.presolve = trial % 2 == 0;
-        mip::branch_and_cut<> bc(p, o);
-        const termination t = bc.solve();
-        cuts += bc.statistics().cliques;
-        if (points.empty()) {
-            CHECK(t == termination::infeasible);
-            continue;
-        }
-        REQUIRE(t == termination::optimal);
-        CHECK(bc.objective() == doctest::Approx(best));
-        CHECK(bc.bound() == doctest::Approx(best));
+        cuts += test_support::check_branch_and_cut_by_enumeration(p, o).cliques;
     }
     MESSAGE(cuts << " clique cuts");
     CHECK(cuts > 20);

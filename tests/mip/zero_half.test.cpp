@@ -3,6 +3,7 @@
 // the odd cycle of a set cover gives its known cut; branch-and-cut with the family matches brute force.
 #include <doctest/doctest.h>
 
+#include "../support/brute_force_mip.hpp"
 #include "../support/integer_mask.hpp"
 
 #include <scanplan/lp/simplex.hpp>
@@ -12,7 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
+#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -20,6 +21,7 @@ using namespace scanplan;
 
 namespace {
 
+using test_support::feasible_points;
 using test_support::integer_mask;
 
 int uniform(std::mt19937& rng, int a, int b) { return std::uniform_int_distribution<int>(a, b)(rng); }
@@ -79,26 +81,6 @@ lp::lp_problem random_set_cover(std::mt19937& rng) {
     return p;
 }
 
-/// Every integer point of p within its bounds (continuous columns on a grid of 0.25) satisfying the rows.
-std::vector<std::vector<double>> feasible_points(const lp::lp_problem& p) {
-    const int n = p.num_cols();
-    const auto is_int = integer_mask(p);
-    std::vector<std::vector<double>> out;
-    std::vector<double> x(n);
-    std::function<void(int)> rec = [&](int j) {
-        if (j == n) {
-            if (mip::satisfies_problem(p, is_int, x, 1e-9, 1e-9)) out.push_back(x);
-            return;
-        }
-        for (double v = p.col_lower[j]; v <= p.col_upper[j] + 1e-12; v += is_int[j] ? 1.0 : 0.25) {
-            x[j] = v;
-            rec(j + 1);
-        }
-    };
-    rec(0);
-    return out;
-}
-
 /// The LP optimum of p under a random objective with costs in [lowest_cost, 6] (empty when the LP is not
 /// solved to optimality).
 std::vector<double> lp_point(lp::lp_problem p, std::mt19937& rng, int lowest_cost) {
@@ -111,7 +93,7 @@ std::vector<double> lp_point(lp::lp_problem p, std::mt19937& rng, int lowest_cos
 struct check_counts {
     int points = 0;       ///< LP points separated at
     int cuts = 0;         ///< cuts returned
-    int checked = 0;      ///< cut-point pairs checked
+    std::int64_t checked = 0; ///< cut-point pairs checked
 };
 
 /// Separates at x and checks every cut against every feasible point and against x.
@@ -125,11 +107,8 @@ void check_cuts_at(const mip::detail::zero_half_separator& sep, const std::vecto
         for (double v : c.value) CHECK(v == std::round(v)); // integer coefficients
         CHECK(c.upper == std::round(c.upper));
         CHECK(c.violation(x) > settings.min_violation); // violated by the point given
-        for (const auto& y : points) {
-            ++counts.checked;
-            INFO("cut activity " << c.activity(y) << " > " << c.upper);
-            REQUIRE(c.activity(y) <= c.upper + 1e-9);
-        }
+        counts.checked += static_cast<std::int64_t>(points.size());
+        test_support::require_holds_at_every_point(c, points);
     }
 }
 
@@ -148,7 +127,7 @@ TEST_CASE("every zero-half cut holds at every feasible point and is violated at 
         const mip::detail::zero_half_separator sep(p, p.col_lower, p.col_upper, is_int);
         if (sep.empty()) continue;
         ++problems;
-        const auto points = feasible_points(p);
+        const auto points = feasible_points(p, 0.25);
         for (int k = 0; k < 3; ++k) {
             const std::vector<double> x = lp_point(p, rng, -6);
             if (!x.empty()) check_cuts_at(sep, x, points, at_lp);
@@ -175,7 +154,7 @@ TEST_CASE("every zero-half cut holds at every feasible point and is violated at 
         CAPTURE(trial);
         const mip::detail::zero_half_separator sep(p, p.col_lower, p.col_upper, integer_mask(p));
         REQUIRE(!sep.empty());
-        const auto points = feasible_points(p);
+        const auto points = feasible_points(p, 0.25);
         const std::vector<double> x = lp_point(p, rng, 1); // a covering LP: positive costs
         if (!x.empty()) check_cuts_at(sep, x, points, at_lp);
         std::vector<double> y(p.num_cols());
@@ -198,7 +177,7 @@ TEST_CASE("rounds of cuts from the model's rows and the earlier cuts (higher ran
         CAPTURE(trial);
         const auto is_int = integer_mask(p);
         const mip::detail::zero_half_separator sep(p, p.col_lower, p.col_upper, is_int);
-        const auto points = feasible_points(p);
+        const auto points = feasible_points(p, 0.25);
         for (double& c : p.cost) c = uniform(rng, trial % 2 == 0 ? 1 : -6, 6);
         std::vector<mip::detail::zero_half_row> extra;
         for (int round = 0; round < 6; ++round) {
@@ -280,28 +259,14 @@ TEST_CASE("branch-and-cut with zero-half cuts matches brute force on random set 
     for (int trial = 0; trial < 600; ++trial) {
         const lp::lp_problem p = trial % 2 == 0 ? random_set_cover(rng) : random_integer_problem(rng);
         CAPTURE(trial);
-        bool continuous = false;
-        for (auto k : p.col_kind) continuous = continuous || k == lp::var_kind::continuous;
-        if (continuous) continue; // the enumeration is exact for integer columns only
-        const auto points = feasible_points(p);
-        double best = lp::inf;
-        for (const auto& x : points) best = std::min(best, mip::objective_at(p, x));
+        if (!test_support::all_columns_integer(p)) continue; // the enumeration is exact for integer columns only
         mip::mip_options o;
         o.presolve = trial % 4 < 2;
         o.zero_half_cuts = true;
         o.zero_half_pool_rows = trial % 3 != 2; // cuts of higher rank too
         o.zero_half_tree_cuts = trial % 5 < 3 ? 100 : 0;
         o.gomory_cuts = trial % 3 == 0;
-        mip::branch_and_cut<> bc(p, o);
-        const termination t = bc.solve();
-        cuts += bc.statistics().zero_half;
-        if (points.empty()) {
-            CHECK(t == termination::infeasible);
-            continue;
-        }
-        REQUIRE(t == termination::optimal);
-        CHECK(bc.objective() == doctest::Approx(best));
-        CHECK(bc.bound() == doctest::Approx(best));
+        cuts += test_support::check_branch_and_cut_by_enumeration(p, o).zero_half;
     }
     MESSAGE(cuts << " zero-half cuts");
     CHECK(cuts > 50);

@@ -200,6 +200,41 @@ struct lp_problem {
     }
 };
 
+/// The constraint matrix of p by rows: per row its columns, in increasing
+/// order, and their values (the transpose of the column-major matrix).
+struct row_lists {
+    std::vector<std::vector<int>> cols;
+    std::vector<std::vector<double>> vals;
+};
+
+inline row_lists rows_of(const lp_problem& p) {
+    const int m = p.num_rows(), n = p.num_cols();
+    row_lists r{std::vector<std::vector<int>>(m), std::vector<std::vector<double>>(m)};
+    for (int j = 0; j < n; ++j)
+        for (int k = p.matrix.start[j]; k < p.matrix.start[j + 1]; ++k) {
+            r.cols[p.matrix.index[k]].push_back(j);
+            r.vals[p.matrix.index[k]].push_back(p.matrix.value[k]);
+        }
+    return r;
+}
+
+/// Calls f(row, cols, vals, rhs) for each finite side of each row of p as a
+/// row  vals . x[cols] <= rhs : the upper side as it stands, the lower side
+/// negated (so >= rows and both sides of equality and ranged rows).
+template <class F>
+void for_each_upper_side(const lp_problem& p, const row_lists& rows, F&& f) {
+    std::vector<double> negated;
+    for (int i = 0; i < p.num_rows(); ++i) {
+        const std::span<const int> cols = rows.cols[i];
+        if (std::isfinite(p.row_upper[i])) f(i, cols, std::span<const double>(rows.vals[i]), p.row_upper[i]);
+        if (std::isfinite(p.row_lower[i])) {
+            negated.assign(rows.vals[i].begin(), rows.vals[i].end());
+            for (double& v : negated) v = -v;
+            f(i, cols, std::span<const double>(negated), -p.row_lower[i]);
+        }
+    }
+}
+
 /// Builds an lp_problem row by row and column by column, with the nonzeros
 /// given in any order, and makes the column-major matrix once in finish().
 /// The way to build large models (lp_problem::add_row rebuilds the matrix).

@@ -58,48 +58,35 @@ public:
     /// the slack b - min activity for any two of them.
     clique_separator(const lp::lp_problem& p, std::span<const double> lo, std::span<const double> up,
                      std::span<const char> is_int) {
-        const int n = p.num_cols(), m = p.num_rows();
+        const int n = p.num_cols();
         lit_cliques_.assign(2 * static_cast<std::size_t>(n), {});
-        std::vector<std::vector<std::pair<int, double>>> rows(m);
-        for (int j = 0; j < n; ++j)
-            for (int k = p.matrix.start[j]; k < p.matrix.start[j + 1]; ++k)
-                rows[p.matrix.index[k]].push_back({j, p.matrix.value[k]});
         auto binary = [&](int j) { return is_int[j] && lo[j] == 0.0 && up[j] == 1.0; };
         std::vector<std::pair<double, int>> w; // (rise, literal)
-        for (int i = 0; i < m; ++i) {
-            for (int side = 0; side < 2; ++side) {
-                const double sg = side == 0 ? 1.0 : -1.0;
-                const double b = side == 0 ? p.row_upper[i] : -p.row_lower[i];
-                if (!std::isfinite(b)) continue;
-                double minact = 0.0;
-                bool finite = true;
-                w.clear();
-                for (const auto& [j, a0] : rows[i]) {
-                    const double a = sg * a0;
-                    const double l = lo[j], u = up[j];
-                    const double c = a > 0 ? l : u;
-                    if (!std::isfinite(c)) {
-                        finite = false;
-                        break;
-                    }
-                    minact += a * c;
-                    if (binary(j) && a != 0.0) w.push_back({std::abs(a), a > 0 ? 2 * j : 2 * j + 1});
-                }
-                if (!finite || w.size() < 2) continue;
-                const double slack = b - minact;
-                const double margin = 1e-7 * (1.0 + std::abs(b)) + 1e-9 * std::abs(minact);
-                std::sort(w.begin(), w.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
-                std::size_t t = 1; // the first t+1 literals: any two rise by more than the slack
-                while (t < w.size() && w[t - 1].first + w[t].first > slack + margin) ++t;
-                if (t < 2 || !(w[0].first + w[1].first > slack + margin)) continue;
-                std::vector<int> c;
-                for (std::size_t k = 0; k < t; ++k) c.push_back(w[k].second);
-                std::sort(c.begin(), c.end());
-                const int id = static_cast<int>(cliques_.size());
-                for (int lit : c) lit_cliques_[lit].push_back(id);
-                cliques_.push_back(std::move(c));
+        lp::for_each_upper_side(p, lp::rows_of(p), [&](int, std::span<const int> cols, std::span<const double> vals, double b) {
+            double minact = 0.0;
+            w.clear();
+            for (std::size_t k = 0; k < cols.size(); ++k) {
+                const int j = cols[k];
+                const double a = vals[k];
+                const double c = a > 0 ? lo[j] : up[j];
+                if (!std::isfinite(c)) return;
+                minact += a * c;
+                if (binary(j) && a != 0.0) w.push_back({std::abs(a), a > 0 ? 2 * j : 2 * j + 1});
             }
-        }
+            if (w.size() < 2) return;
+            const double slack = b - minact;
+            const double margin = 1e-7 * (1.0 + std::abs(b)) + 1e-9 * std::abs(minact);
+            std::sort(w.begin(), w.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+            std::size_t t = 1; // the first t+1 literals: any two rise by more than the slack
+            while (t < w.size() && w[t - 1].first + w[t].first > slack + margin) ++t;
+            if (t < 2 || !(w[0].first + w[1].first > slack + margin)) return;
+            std::vector<int> c;
+            for (std::size_t k = 0; k < t; ++k) c.push_back(w[k].second);
+            std::sort(c.begin(), c.end());
+            const int id = static_cast<int>(cliques_.size());
+            for (int lit : c) lit_cliques_[lit].push_back(id);
+            cliques_.push_back(std::move(c));
+        });
     }
 
     bool empty() const { return cliques_.empty(); }

@@ -78,25 +78,10 @@ inline std::optional<knapsack_row> knapsack_from_row(std::span<const int> cols, 
 /// (integer columns rounded), `is_int` the integrality of each column.
 inline std::vector<knapsack_row> problem_knapsacks(const lp::lp_problem& p, std::span<const double> lo,
                                                    std::span<const double> up, std::span<const char> is_int) {
-    const int m = p.num_rows(), n = p.num_cols();
-    std::vector<std::vector<int>> rcol(m);
-    std::vector<std::vector<double>> rval(m);
-    for (int j = 0; j < n; ++j)
-        for (int t = p.matrix.start[j]; t < p.matrix.start[j + 1]; ++t) {
-            rcol[p.matrix.index[t]].push_back(j);
-            rval[p.matrix.index[t]].push_back(p.matrix.value[t]);
-        }
     std::vector<knapsack_row> out;
-    std::vector<double> neg;
-    for (int i = 0; i < m; ++i) {
-        if (std::isfinite(p.row_upper[i]))
-            if (auto k = knapsack_from_row(rcol[i], rval[i], p.row_upper[i], lo, up, is_int)) out.push_back(std::move(*k));
-        if (std::isfinite(p.row_lower[i])) {
-            neg.assign(rval[i].begin(), rval[i].end());
-            for (double& v : neg) v = -v;
-            if (auto k = knapsack_from_row(rcol[i], neg, -p.row_lower[i], lo, up, is_int)) out.push_back(std::move(*k));
-        }
-    }
+    lp::for_each_upper_side(p, lp::rows_of(p), [&](int, std::span<const int> cols, std::span<const double> vals, double rhs) {
+        if (auto k = knapsack_from_row(cols, vals, rhs, lo, up, is_int)) out.push_back(std::move(*k));
+    });
     return out;
 }
 

@@ -127,27 +127,10 @@ public:
     zero_half_separator(const lp::lp_problem& p, std::span<const double> lo, std::span<const double> up,
                         std::span<const char> is_int, zero_half_settings settings = {})
         : settings_(settings), lo_(lo.begin(), lo.end()), up_(up.begin(), up.end()), is_int_(is_int.begin(), is_int.end()) {
-        const int m = p.num_rows(), n = p.num_cols();
-        std::vector<std::vector<int>> rcol(m);
-        std::vector<std::vector<double>> rval(m);
-        for (int j = 0; j < n; ++j)
-            for (int t = p.matrix.start[j]; t < p.matrix.start[j + 1]; ++t) {
-                rcol[p.matrix.index[t]].push_back(j);
-                rval[p.matrix.index[t]].push_back(p.matrix.value[t]);
-            }
-        std::vector<double> neg;
         zero_half_row r;
-        for (int i = 0; i < m; ++i) {
-            if (std::isfinite(p.row_upper[i]) &&
-                zero_half_detail::integral_row(rcol[i], rval[i], p.row_upper[i], lo, up, is_int, r))
-                rows_.push_back(r);
-            if (std::isfinite(p.row_lower[i])) {
-                neg.assign(rval[i].begin(), rval[i].end());
-                for (double& v : neg) v = -v;
-                if (zero_half_detail::integral_row(rcol[i], neg, -p.row_lower[i], lo, up, is_int, r))
-                    rows_.push_back(r);
-            }
-        }
+        lp::for_each_upper_side(p, lp::rows_of(p), [&](int, std::span<const int> cols, std::span<const double> vals, double rhs) {
+            if (zero_half_detail::integral_row(cols, vals, rhs, lo, up, is_int, r)) rows_.push_back(r);
+        });
     }
 
     bool empty() const { return rows_.empty(); }
