@@ -6,6 +6,7 @@
 #include <scanplan/mip.hpp>
 #include <scanplan/model.hpp>
 
+#include "../support/brute_force_mip.hpp"
 #include "../support/known_answers.hpp"
 
 #include <algorithm>
@@ -302,3 +303,67 @@ TEST_CASE("feasibility pump, RENS and RINS on random integer programs: the brute
     CHECK(counted[0] > reported[0]); // ... in the presolved searches too
     CHECK(counted[1] > reported[1]);
 }
+
+namespace {
+
+/// Valid inequalities found by enumeration, to fill the tree's LP with cuts: a_S x <= max over the feasible
+/// points of a_S x, for random coefficient vectors a_S in {-1, 0, 1}, each added when a fractional point
+/// violates it. Most are slack a few nodes later, so they age out (mip_options::tree_cut_age).
+struct enumerated_cuts {
+    const std::vector<std::vector<double>>* points;
+    std::mt19937 rng{7};
+    std::string name() const { return "enumerated"; }
+    void separate(const mip::separation_point& pt, mip::cut_sink& sink) {
+        if (pt.depth == 0) return; // below the root only: the root's slack cuts leave by another rule
+        const int n = static_cast<int>(pt.x.size());
+        for (int k = 0; k < 12; ++k) {
+            std::vector<int> index;
+            std::vector<double> value;
+            for (int j = 0; j < n; ++j)
+                if (const int c = std::uniform_int_distribution<int>(-1, 1)(rng); c != 0) index.push_back(j), value.push_back(c);
+            if (index.empty()) continue;
+            auto activity = [&](std::span<const double> x) {
+                double a = 0.0;
+                for (std::size_t t = 0; t < index.size(); ++t) a += value[t] * x[index[t]];
+                return a;
+            };
+            double rhs = -lp::inf;
+            for (const auto& x : *points) rhs = std::max(rhs, activity(x));
+            if (std::isfinite(rhs) && activity(pt.x) > rhs + 1e-6) sink.add(index, value, -lp::inf, rhs);
+        }
+    }
+};
+
+} // namespace
+
+TEST_CASE("cuts aged out of the tree's LP keep the brute-force optimum, and open nodes keep valid bases") {
+    // Every node looks for cuts slack at its last node LP and takes them out (tree_cut_age 1, every node, any
+    // number): the open nodes' stored bases are mapped to the rows left, or dropped when a removed row was
+    // nonbasic in them. With the remapping left out, set_basis meets a basis of the wrong size and throws.
+    std::mt19937 rng(515);
+    std::int64_t aged = 0, lost = 0, nodes = 0;
+    for (int trial = 0; trial < 800; ++trial) {
+        CAPTURE(trial);
+        const lp::lp_problem p = random_integer_program(rng);
+        const auto points = test_support::feasible_points(p, 1.0);
+        enumerated_cuts cuts{&points};
+        mip::mip_options o;
+        o.presolve = false;
+        o.tree_cut_age = trial % 3 == 0 ? 2 : 1;
+        o.tree_cut_purge_nodes = 1;
+        o.tree_cut_purge_rows = 1;
+        o.node_cut_rounds = 5;
+        o.rounding_heuristic = false;
+        o.pump_rounds = 0;
+        o.gomory_cuts = o.knapsack_cuts = o.clique_cuts = o.cmir_cuts = false; // more nodes
+        const mip::mip_statistics st = test_support::check_branch_and_cut_by_enumeration(
+            p, o, [&](mip::branch_and_cut<>& bc) { bc.add_separator(cuts); });
+        aged += st.cuts_aged_out;
+        lost += st.warm_bases_lost;
+        nodes += st.nodes;
+    }
+    MESSAGE(nodes << " nodes, " << aged << " cuts aged out, " << lost << " stored bases dropped");
+    CHECK(aged > 200);
+    CHECK(lost > 0);
+}
+

@@ -51,12 +51,15 @@ inline bool all_columns_integer(const lp::lp_problem& p) {
 /// Branch-and-cut on p (integer columns only, so that the enumeration is exact) under options o against
 /// the enumeration: infeasible when no point is feasible, else optimal with the enumerated optimum as
 /// objective and bound. Returns the solver's statistics (for the caller's count of cuts).
-inline mip::mip_statistics check_branch_and_cut_by_enumeration(const lp::lp_problem& p, const mip::mip_options& o) {
+/// `setup` (when given) is called on the driver before the solve, e.g. to add separators.
+inline mip::mip_statistics check_branch_and_cut_by_enumeration(
+    const lp::lp_problem& p, const mip::mip_options& o, const std::function<void(mip::branch_and_cut<>&)>& setup = {}) {
     REQUIRE(all_columns_integer(p));
     const auto points = feasible_points(p, 1.0);
     double best = lp::inf;
     for (const auto& x : points) best = std::min(best, mip::objective_at(p, x));
     mip::branch_and_cut<> bc(p, o);
+    if (setup) setup(bc);
     const termination t = bc.solve();
     if (points.empty()) {
         CHECK(t == termination::infeasible);

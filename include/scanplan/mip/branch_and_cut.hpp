@@ -37,11 +37,13 @@
 #include <cstdio>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <queue>
 #include <random>
 #include <span>
-#include <tuple>
 #include <string>
+#include <tuple>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -406,6 +408,7 @@ private:
                 return node_result::pruned;
             }
             const double z = lp_->objective();
+            cut_loop_.age_cuts(*lp_, n_);
             if (nd.branch_col >= 0 && nd.branch_dist > 0) {
                 pseudocosts_.record(nd.branch_col, nd.branch_dir, (z - nd.parent_obj) / nd.branch_dist);
                 nd.branch_col = -1;
@@ -504,6 +507,28 @@ private:
         return nd;
     }
 
+    /// Below the root: takes the cuts slack at the last tree_cut_age node LPs out of the LP (they stay in the
+    /// pool) and maps the open nodes' stored bases to the rows left; a node whose basis held a removed row
+    /// nonbasic starts from the LP's basis instead. A smaller relaxation at every later node: no plan is lost,
+    /// a cut violated again comes back from the pool.
+    void age_out_tree_cuts() {
+        const std::vector<int> map = cut_loop_.drop_slack_cuts(*lp_, n_, opt_.tree_cut_age, opt_.tree_cut_purge_rows);
+        if (map.empty()) return;
+        stats_.cuts_aged_out += static_cast<std::int64_t>(std::count(map.begin(), map.end(), -1));
+        std::unordered_map<const lp::basis*, std::shared_ptr<const lp::basis>> mapped;
+        auto remap = [&](node& nd) {
+            if (!nd.warm) return;
+            auto [it, fresh] = mapped.try_emplace(nd.warm.get());
+            if (fresh)
+                if (std::optional<lp::basis> b = without_removed_rows(*nd.warm, map))
+                    it->second = std::make_shared<const lp::basis>(std::move(*b));
+            if (!it->second) ++stats_.warm_bases_lost;
+            nd.warm = it->second;
+        };
+        queue_.for_each(remap);
+        if (has_plunge_) remap(plunge_);
+    }
+
     void run() {
         status_ = termination::not_solved;
         best_bound_ = -lp::inf;
@@ -547,6 +572,8 @@ private:
                 }
             }
             if (has_plunge_ && plunge_.bound >= cutoff()) has_plunge_ = false;
+            if (nd.depth > 0 && opt_.tree_cut_age > 0 && stats_.nodes % std::max(1, opt_.tree_cut_purge_nodes) == 0)
+                age_out_tree_cuts();
             update_best_bound();
             log_line(' ', false);
         }

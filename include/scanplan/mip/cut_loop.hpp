@@ -104,16 +104,29 @@ public:
     /// Forgets what the loop learnt during an earlier solve (the c-MIR miss streak below the root).
     void restart() { cmir_misses_ = 0; }
 
-    /// Takes the cuts (not lazy rows) that are slack at the LP optimum out of
-    /// the LP (n structural columns); they stay in the pool and come back when violated.
-    void drop_slack_cuts(Lp& lp, int n) {
+    /// Counts, for each cut in the LP, the node LPs in a row whose optimum left it slack (n structural columns).
+    void age_cuts(const Lp& lp, int n) {
+        for (auto& e : pool_.entries())
+            if (e.lp_row >= 0 && !e.lazy) e.slack_solves = lp.is_basic(n + e.lp_row) ? e.slack_solves + 1 : 0;
+    }
+
+    /// Takes the cuts (not lazy rows) that are slack at the LP's basis and were slack at the last
+    /// `min_slack_solves` node LPs in a row out of the LP (n structural columns), when there are at least
+    /// `min_rows` of them; they stay in the pool and come back when violated. Returns the map from old to new
+    /// LP rows (-1: removed), empty when nothing was removed.
+    std::vector<int> drop_slack_cuts(Lp& lp, int n, int min_slack_solves = 0, int min_rows = 1) {
         std::vector<int> rows;
         for (const auto& e : pool_.entries())
-            if (e.lp_row >= 0 && !e.lazy && lp.is_basic(n + e.lp_row)) rows.push_back(e.lp_row);
-        if (rows.empty()) return;
-        const std::vector<int> map = lp.remove_slack_rows(rows);
+            if (e.lp_row >= 0 && !e.lazy && e.slack_solves >= min_slack_solves && lp.is_basic(n + e.lp_row))
+                rows.push_back(e.lp_row);
+        if (rows.empty() || static_cast<int>(rows.size()) < min_rows) return {};
+        std::vector<int> map = lp.remove_slack_rows(rows);
         for (auto& e : pool_.entries())
-            if (e.lp_row >= 0) e.lp_row = map[e.lp_row];
+            if (e.lp_row >= 0) {
+                e.lp_row = map[e.lp_row];
+                if (e.lp_row < 0) e.slack_solves = 0;
+            }
+        return map;
     }
 
 private:

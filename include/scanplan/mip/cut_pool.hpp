@@ -16,6 +16,7 @@ public:
         cut row;
         int lp_row = -1; ///< its row in the LP, -1 when not in the LP
         bool lazy = false; ///< from enforce(): part of the model, never aged out
+        int slack_solves = 0; ///< node LPs in a row whose optimum left the row slack (its logical basic)
     };
 
     /// Adds a normalized cut; returns its pool index, or -1 for a duplicate.
@@ -25,7 +26,7 @@ public:
             ++duplicates_;
             return -1;
         }
-        entries_.push_back({std::move(c), -1, lazy});
+        entries_.push_back({std::move(c), -1, lazy, 0});
         return static_cast<int>(entries_.size()) - 1;
     }
 

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 namespace scanplan::mip {
@@ -92,6 +93,21 @@ private:
 inline lp::basis with_new_rows_basic(const lp::basis& b, int num_rows) {
     lp::basis e = b;
     e.row_status.resize(num_rows, lp::basis_status::basic);
+    return e;
+}
+
+/// A stored basis after rows left the LP (`row_map`: old row -> new row, -1 removed; the stored basis may
+/// have fewer rows than the map, those added after it was taken): the kept rows' statuses. Empty when a
+/// removed row was nonbasic in it (taking the row out would leave it one basic variable too many).
+inline std::optional<lp::basis> without_removed_rows(const lp::basis& b, const std::vector<int>& row_map) {
+    lp::basis e;
+    e.col_status = b.col_status;
+    for (std::size_t i = 0; i < b.row_status.size(); ++i) {
+        if (row_map[i] >= 0)
+            e.row_status.push_back(b.row_status[i]);
+        else if (b.row_status[i] != lp::basis_status::basic)
+            return std::nullopt;
+    }
     return e;
 }
 

@@ -25,6 +25,9 @@ struct mip_options {
     int root_cut_rounds = 40;        ///< separation rounds at the root
     int node_cut_rounds = 3;         ///< separation rounds at other nodes (user separators)
     int tailing_off_rounds = 3;      ///< stop separating after this many rounds without progress
+    int tree_cut_age = 10;           ///< below the root, a cut slack at this many node LPs in a row leaves the LP (it stays in the pool and comes back when violated; 0: cuts stay)
+    int tree_cut_purge_nodes = 20;   ///< ... looked for every this many nodes, and taken out when at least tree_cut_purge_rows are
+    int tree_cut_purge_rows = 20;
     double tailing_off_gain = 1e-4;  ///< relative bound gain that counts as progress
     bool gomory_cuts = true;         ///< Gomory mixed-integer cuts at the root
     int gomory_per_round = 50;       ///< at most this many Gomory cuts per round
@@ -81,6 +84,8 @@ struct mip_statistics {
     std::int64_t lp_iterations = 0;
     std::int64_t cuts = 0;          ///< cut rows added to the LP (separators, Gomory, knapsack covers, cliques, c-MIR, zero-half)
     std::int64_t lazy = 0;          ///< lazy constraint rows added by enforce()
+    std::int64_t cuts_aged_out = 0; ///< cut rows taken out of the LP below the root after tree_cut_age slack node LPs
+    std::int64_t warm_bases_lost = 0; ///< open nodes whose stored basis held an aged-out row as nonbasic (they start from the LP's basis)
     std::int64_t gomory = 0;          ///< of `cuts`: Gomory mixed-integer cuts
     std::int64_t knapsack_covers = 0; ///< of `cuts`: lifted knapsack cover cuts
     std::int64_t knapsack_tree = 0;   ///< of `knapsack_covers`: added below the root
