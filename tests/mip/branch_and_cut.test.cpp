@@ -1,5 +1,6 @@
 // Tests of mip/branch_and_cut.hpp: MIPLIB 3 optima from the published table (proven), hierarchical
-// objectives, statuses and starts, the pump and RENS/RINS against brute force (separators: separator.test.cpp).
+// objectives, statuses and starts, the pump and RENS/RINS and cuts aged out of the tree's LP against brute
+// force (separators: separator.test.cpp).
 #include <doctest/doctest.h>
 
 #include <scanplan/io/mps.hpp>
@@ -357,7 +358,7 @@ TEST_CASE("cuts aged out of the tree's LP keep the brute-force optimum, and open
         o.pump_rounds = 0;
         o.gomory_cuts = o.knapsack_cuts = o.clique_cuts = o.cmir_cuts = false; // more nodes
         const mip::mip_statistics st = test_support::check_branch_and_cut_by_enumeration(
-            p, o, [&](mip::branch_and_cut<>& bc) { bc.add_separator(cuts); });
+            p, o, points, [&](mip::branch_and_cut<>& bc) { bc.add_separator(cuts); });
         aged += st.cuts_aged_out;
         lost += st.warm_bases_lost;
         nodes += st.nodes;

@@ -1,5 +1,5 @@
 // Test support: small MIPs solved by enumeration, to check separators and branch-and-cut against
-// brute force (tests/mip/clique, tests/mip/zero_half).
+// brute force (tests/mip/clique, tests/mip/zero_half, tests/mip/branch_and_cut).
 #pragma once
 
 #include "integer_mask.hpp"
@@ -51,11 +51,12 @@ inline bool all_columns_integer(const lp::lp_problem& p) {
 /// Branch-and-cut on p (integer columns only, so that the enumeration is exact) under options o against
 /// the enumeration: infeasible when no point is feasible, else optimal with the enumerated optimum as
 /// objective and bound. Returns the solver's statistics (for the caller's count of cuts).
-/// `setup` (when given) is called on the driver before the solve, e.g. to add separators.
+/// `points` are p's feasible points (feasible_points(p, 1.0)); `setup` (when given) is called on the driver
+/// before the solve, e.g. to add separators.
 inline mip::mip_statistics check_branch_and_cut_by_enumeration(
-    const lp::lp_problem& p, const mip::mip_options& o, const std::function<void(mip::branch_and_cut<>&)>& setup = {}) {
+    const lp::lp_problem& p, const mip::mip_options& o, const std::vector<std::vector<double>>& points,
+    const std::function<void(mip::branch_and_cut<>&)>& setup = {}) {
     REQUIRE(all_columns_integer(p));
-    const auto points = feasible_points(p, 1.0);
     double best = lp::inf;
     for (const auto& x : points) best = std::min(best, mip::objective_at(p, x));
     mip::branch_and_cut<> bc(p, o);
@@ -69,6 +70,11 @@ inline mip::mip_statistics check_branch_and_cut_by_enumeration(
         CHECK(bc.bound() == doctest::Approx(best));
     }
     return bc.statistics();
+}
+
+/// The same, enumerating p's feasible points here.
+inline mip::mip_statistics check_branch_and_cut_by_enumeration(const lp::lp_problem& p, const mip::mip_options& o) {
+    return check_branch_and_cut_by_enumeration(p, o, feasible_points(p, 1.0));
 }
 
 } // namespace scanplan::test_support

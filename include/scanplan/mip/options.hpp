@@ -25,10 +25,10 @@ struct mip_options {
     int root_cut_rounds = 40;        ///< separation rounds at the root
     int node_cut_rounds = 3;         ///< separation rounds at other nodes (user separators)
     int tailing_off_rounds = 3;      ///< stop separating after this many rounds without progress
-    int tree_cut_age = 10;           ///< below the root, a cut slack at this many node LPs in a row leaves the LP (it stays in the pool and comes back when violated; 0: cuts stay)
-    int tree_cut_purge_nodes = 20;   ///< ... looked for every this many nodes, and taken out when at least tree_cut_purge_rows are
-    int tree_cut_purge_rows = 20;
     double tailing_off_gain = 1e-4;  ///< relative bound gain that counts as progress
+    int tree_cut_age = 10;           ///< below the root, a cut slack at this many node LPs in a row leaves the LP (it stays in the pool and comes back when violated; 0: cuts stay)
+    int tree_cut_purge_nodes = 20;   ///< aged cuts are looked for every this many nodes ...
+    int tree_cut_purge_rows = 20;    ///< ... and taken out when there are at least this many
     bool gomory_cuts = true;         ///< Gomory mixed-integer cuts at the root
     int gomory_per_round = 50;       ///< at most this many Gomory cuts per round
     bool knapsack_cuts = true;       ///< lifted knapsack cover cuts from the model's rows

@@ -41,13 +41,13 @@ public:
         return by_bound_.empty() ? std::numeric_limits<double>::infinity() : std::get<0>(by_bound_.top());
     }
     Node pop_best_bound() { return take(by_bound_); }
+    Node pop_best_estimate() { return take(by_estimate_); }
     /// Calls f(node&) for every open node (their keys in the queue stay).
     template <class F>
     void for_each(F&& f) {
         for (auto& s : slots_)
             if (s) f(*s);
     }
-    Node pop_best_estimate() { return take(by_estimate_); }
 
 private:
     using key = std::tuple<double, int, int>; // value, -depth (deeper first on ties), id
