@@ -34,21 +34,26 @@ public:
 
     std::string name() const { return "rooted subtour"; }
 
-    /// Covering-tour cuts too: for two disjoint rows R1, R2 (each holds a
-    /// visited node), y(delta(S)) >= 2 for every S holding R1 and missing R2.
+    /// Covering-tour cuts too, lifted to fractional coverage: for two rows R1,
+    /// R2 (each holds a visited node), y(delta(S)) + 2 x(R1 \ S) + 2 x(R2 & S) >= 2.
     void set_rows(std::vector<std::vector<int>> rows) {
         rows_ = std::move(rows);
-        by_size_.resize(rows_.size()); // the source rows of every call: the smallest first
+        by_size_.resize(rows_.size()); // the order in which the source rows rotate: the smallest first
         std::iota(by_size_.begin(), by_size_.end(), 0);
         std::stable_sort(by_size_.begin(), by_size_.end(), [&](int a, int b) { return rows_[a].size() < rows_[b].size(); });
     }
 
     /// Separation effort per call at the root (the tree uses a tenth of the flows):
-    /// source rows (the smallest first) and flows and cuts for the row pairs,
+    /// flows and cuts for the row pairs (the source rows rotate over all rows),
     /// flows for the rooted cuts.
-    void set_root_limits(int row_sources, int row_flows, int row_cuts, int rooted_flows) {
-        row_sources_ = row_sources, row_flows_ = row_flows, row_cuts_ = row_cuts, rooted_flows_ = rooted_flows;
+    void set_root_limits(int row_flows, int row_cuts, int rooted_flows) {
+        row_flows_ = row_flows, row_cuts_ = row_cuts, rooted_flows_ = rooted_flows;
     }
+
+    /// The row-pair separation's sources rotate over the rows from call to
+    /// call; a caller that rebuilds the separator carries the rotation over.
+    int next_source_row() const { return next_source_; }
+    void set_next_source_row(int r) { next_source_ = rows_.empty() ? 0 : ((r % static_cast<int>(rows_.size())) + static_cast<int>(rows_.size())) % static_cast<int>(rows_.size()); }
 
     /// With a log, every cut added also appends its shore there (in the order
     /// of the sink), so that edges priced in later get their coefficients.
@@ -62,7 +67,7 @@ public:
             const double v = x[edge_cols_[e]];
             if (v > 1e-9) support.push_back({edges_[e].first, edges_[e].second, v});
         }
-        separate_row_pairs(support, p.depth, sink);
+        separate_row_pairs(support, x, p.depth, sink);
         int flows = 0;
         const int max_flows = p.depth == 0 ? rooted_flows_ : std::max(1, rooted_flows_ / 6);
         for (const auto& R : roots_) {
@@ -108,6 +113,13 @@ private:
     /// y(E(T)) - x(T) + x_plus <= upper on the smaller shore T of S | rest
     /// (by the degree rows the same cut on either shore; `plus` -1: none).
     mip::cut smaller_shore_cut(const std::vector<char>& in_s, int plus, double upper) const {
+        std::vector<double> extra(static_cast<std::size_t>(k_), 0.0);
+        if (plus >= 0) extra[plus] = 1.0;
+        return smaller_shore_cut(in_s, extra, upper);
+    }
+
+    /// y(E(T)) - x(T) + sum_v extra_v x_v <= upper on the smaller shore T.
+    mip::cut smaller_shore_cut(const std::vector<char>& in_s, const std::vector<double>& extra, double upper) const {
         int s_size = 0;
         for (int v = 0; v < k_; ++v) s_size += in_s[v] ? 1 : 0;
         const bool use_s = s_size <= k_ - s_size;
@@ -119,7 +131,7 @@ private:
                 cut.value.push_back(1.0);
             }
         for (int v = 0; v < k_; ++v) {
-            const double c = (in_t(v) ? -1.0 : 0.0) + (v == plus ? 1.0 : 0.0);
+            const double c = (in_t(v) ? -1.0 : 0.0) + extra[v];
             if (c != 0.0) {
                 cut.index.push_back(node_cols_[v]);
                 cut.value.push_back(c);
@@ -135,46 +147,88 @@ private:
         return cut;
     }
 
-    void separate_row_pairs(const std::vector<graph::weighted_edge>& support, int depth,
+    /// Covering-tour cuts lifted to fractional coverage: for rows R1, R2 and
+    /// any S, y(delta(S)) + 2 x(R1 \ S) + 2 x(R2 & S) >= 2 (a plan with no
+    /// chosen node of R1 outside S and none of R2 inside S has one of each on
+    /// either side, so its tour crosses delta(S) twice). The most violated S
+    /// of a pair is a minimum s-t cut: s joined to each p in R1 by 2 x_p, each
+    /// q in R2 joined to t by 2 x_q, the support edges by y, on the nodes of
+    /// positive x only (the others carry no flow). The source rows rotate from
+    /// call to call; each is paired with every other row while the flow budget
+    /// lasts; the most violated distinct cuts are added.
+    void separate_row_pairs(const std::vector<graph::weighted_edge>& support, const std::span<const double> x, int depth,
                             mip::cut_sink& sink) {
-        if (rows_.size() < 2) return;
+        const int rows = static_cast<int>(rows_.size());
+        if (rows < 2) return;
         const int max_flows = depth == 0 ? row_flows_ : std::max(1, row_flows_ / 10);
-        int flows = 0, added = 0;
-        for (std::size_t a = 0; a < std::min<std::size_t>(static_cast<std::size_t>(row_sources_), by_size_.size()); ++a) {
-            const auto& R1 = rows_[by_size_[a]];
-            std::vector<char> in1(k_, 0);
-            for (int v : R1) in1[v] = 1;
-            for (std::size_t b = 0; b < rows_.size(); ++b) {
-                const auto& R2 = rows_[b];
-                if (std::any_of(R2.begin(), R2.end(), [&](int v) { return in1[v] != 0; })) continue;
-                if (flows++ >= max_flows || added >= row_cuts_) return;
-                std::vector<int> map(k_);
-                std::vector<char> in2(k_, 0);
-                for (int v : R2) in2[v] = 1;
-                int next = 2;
-                for (int v = 0; v < k_; ++v) map[v] = in1[v] ? 0 : in2[v] ? 1 : next++;
-                std::vector<graph::weighted_edge> g;
-                for (const auto& e : support)
-                    if (map[e.u] != map[e.v]) g.push_back({map[e.u], map[e.v], e.w});
-                const graph::cut_side c = graph::min_st_cut(next, g, 0, 1, tol_);
+        // Compress to the nodes of positive x (every support edge joins two of them).
+        std::vector<int> id(k_, -1), node_of;
+        for (int v = 0; v < k_; ++v)
+            if (x[node_cols_[v]] > 1e-9) id[v] = static_cast<int>(node_of.size()), node_of.push_back(v);
+        const int n = static_cast<int>(node_of.size());
+        const int s = n, t = n + 1;
+        std::vector<graph::weighted_edge> inner;
+        for (const auto& e : support)
+            if (id[e.u] >= 0 && id[e.v] >= 0) inner.push_back({id[e.u], id[e.v], e.w});
+        struct found_cut {
+            double violation;
+            std::vector<char> in_s; // per tour node
+            int r1, r2;
+        };
+        std::vector<found_cut> found;
+        int flows = 0;
+        for (int a = 0; a < rows && flows < max_flows; ++a) {
+            const int r1 = by_size_[next_source_];
+            std::vector<graph::weighted_edge> base = inner;
+            for (int v : rows_[r1])
+                if (id[v] >= 0) base.push_back({s, id[v], 2.0 * x[node_cols_[v]]});
+            for (int r2 = 0; r2 < rows && flows < max_flows; ++r2) {
+                if (r2 == r1) continue;
+                ++flows;
+                std::vector<graph::weighted_edge> g = base;
+                for (int v : rows_[r2])
+                    if (id[v] >= 0) g.push_back({id[v], t, 2.0 * x[node_cols_[v]]});
+                const graph::cut_side c = graph::min_st_cut(n + 2, g, s, t, tol_);
                 if (!(c.value < 2.0 - 1e-4)) continue;
-                std::vector<char> side_mapped(next, 0), in_s(k_, 0);
-                for (int v : c.side) side_mapped[v] = 1;
-                for (int v = 0; v < k_; ++v) in_s[v] = side_mapped[map[v]];
-                sink.add(smaller_shore_cut(in_s, -1, -1.0)); // every tour crosses twice: y(delta(S)) >= 2
-                ++added;
+                // S: the source side. The nodes of zero x stay outside it: at this point they
+                // change neither side of the inequality, and it is valid for every S.
+                std::vector<char> in_s(k_, 0);
+                for (int w : c.side)
+                    if (w < n) in_s[node_of[w]] = 1;
+                found.push_back({2.0 - c.value, std::move(in_s), r1, r2});
             }
+            next_source_ = (next_source_ + 1) % rows;
+        }
+        std::stable_sort(found.begin(), found.end(), [](const found_cut& a, const found_cut& b) { return a.violation > b.violation; });
+        std::vector<std::vector<double>> added; // the node coefficients of the cuts added (distinct cuts only)
+        std::vector<std::vector<char>> added_shores;
+        for (const found_cut& f : found) {
+            if (static_cast<int>(added.size()) >= row_cuts_) break;
+            // y(delta(S)) = y(delta(T)) = 2 x(T) - 2 y(E(T)) on either shore T, so the cut is
+            // y(E(T)) - x(T) - x(R1 \ S) - x(R2 & S) <= -1.
+            std::vector<double> extra(k_, 0.0);
+            for (int v : rows_[f.r1])
+                if (!f.in_s[v]) extra[v] -= 1.0;
+            for (int v : rows_[f.r2])
+                if (f.in_s[v]) extra[v] -= 1.0;
+            bool seen = false;
+            for (std::size_t i = 0; i < added.size() && !seen; ++i) seen = added_shores[i] == f.in_s && added[i] == extra;
+            if (seen) continue;
+            sink.add(smaller_shore_cut(f.in_s, extra, -1.0));
+            added.push_back(std::move(extra));
+            added_shores.push_back(f.in_s);
         }
     }
 
     std::vector<std::vector<int>> rows_;
     std::vector<int> by_size_; ///< rows_ indices by size, ascending (stable)
-    int row_sources_ = 3, row_flows_ = 200, row_cuts_ = 40, rooted_flows_ = 48;
+    int row_flows_ = 200, row_cuts_ = 40, rooted_flows_ = 48;
     int k_;
     std::vector<std::pair<int, int>> edges_;
     std::vector<int> node_cols_, edge_cols_;
     std::vector<std::vector<int>> roots_;
     tolerances tol_;
+    int next_source_ = 0; ///< the first source row of the next call
     std::vector<edge_cut_shore>* shores_ = nullptr;
 };
 

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,6 +25,10 @@ struct tour_core_options {
     int root_rounds = 60;    ///< cut rounds of the root LP, at most
     double root_time_share = 0.5; ///< of the time left, for the root's rounds
     int min_growth = 2000;   ///< steps a pass adds when the final check asks for more: max(this, core size)
+    int row_pair_flows = 3000; ///< root rounds: max-flows per round for the lifted covering-tour cuts ...
+    int row_pair_cuts = 100;   ///< ... and the most violated distinct cuts added per round
+    int search_root_cut_rounds = 5; ///< the search on the core starts from the root's cuts: few rounds of its own
+    int root_purge_rows = 600; ///< the root LP drops its cuts of zero dual when it holds this many (or twice the last kept)
 };
 
 /// What the core solve did, for the log and the bench.
@@ -31,6 +36,7 @@ struct tour_core_report {
     long core_edges = 0;   ///< edges in the last pass's model
     long priced = 0;       ///< edges priced in at the roots
     int passes = 0;        ///< models solved (a pass adds the edges the final check asks for)
+    int purges = 0;        ///< root LPs rebuilt without their cuts of zero dual
 };
 
 /// The edges of `tp` that start in the core: every edge with y fixed above 0,
@@ -103,7 +109,7 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
         const std::vector<int> tour_col = columns_of(tm.tour_var);
 
         // --- root: cut rounds and pricing on the live LP --------------------------------
-        incremental_lp lp(tm.m);
+        std::optional<incremental_lp> lp(std::in_place, tm.m);
         std::vector<constraint> cut_rows;
         std::vector<graph::edge_cut_shore> shores; // shores[i]: the edge part of cut_rows[i]
         double root = -lp::inf;
@@ -113,10 +119,10 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
         auto reduced_costs = [&]() {
             std::vector<double> pi_deg(static_cast<std::size_t>(k)), pi_cut;
             std::vector<int> live; // cut rows with a nonzero dual
-            for (int v = 0; v < k; ++v) pi_deg[v] = lp.dual(tm.degree[v]);
+            for (int v = 0; v < k; ++v) pi_deg[v] = lp->dual(tm.degree[v]);
             cut_dual.assign(cut_rows.size(), 0.0);
             for (std::size_t i = 0; i < cut_rows.size(); ++i) {
-                const double pi = cut_dual[i] = lp.dual(cut_rows[i]);
+                const double pi = cut_dual[i] = lp->dual(cut_rows[i]);
                 if (pi != 0.0) live.push_back(static_cast<int>(i)), pi_cut.push_back(pi);
             }
             std::vector<double> rc(outside.size());
@@ -133,14 +139,16 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
         // are none, separate; stop when neither adds, the bound stalls or the root's
         // share of the time is spent.
         const budget root_time = o.lim.time.share(co.root_time_share);
-        lp.options().lim.time = root_time;
+        lp->options().lim.time = root_time;
         double last = -lp::inf;
         int stall = 0, cut_rounds = 0;
+        long purge_at = co.root_purge_rows;
+        int source_row = 0; // the rotation of the row-pair sources over the rounds
         bool priced_out = false; // the last LP had no step of negative reduced cost left out
         for (;;) {
-            lp_status = lp.solve();
+            lp_status = lp->solve();
             if (lp_status != termination::optimal) break;
-            root = lp.objective_value();
+            root = lp->objective_value();
             rc_outside = reduced_costs();
             std::vector<std::pair<double, int>> negative; // (rc, position in outside)
             for (std::size_t t = 0; t < outside.size(); ++t)
@@ -158,7 +166,7 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
                     column.assign({{tm.degree[a], 1.0}, {tm.degree[b], 1.0}});
                     for (std::size_t i = 0; i < shores.size(); ++i)
                         if (const double coef = shores[i].coefficient(a, b); coef != 0.0) column.push_back({cut_rows[i], coef});
-                    tm.y.push_back(lp.add_var(te.lower, te.upper, var_type::integer, te.cost, column));
+                    tm.y.push_back(lp->add_var(te.lower, te.upper, var_type::integer, te.cost, column));
                     tm.local_edges.emplace_back(a, b);
                     core.edges.push_back(te);
                     in_core[outside[t]] = 1;
@@ -173,24 +181,52 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
                 rc_outside = std::move(rc_still);
                 continue;
             }
+            if (static_cast<long>(cut_rows.size()) >= purge_at) {
+                // Keep the LP small: a fresh model of the core with the cuts of nonzero dual only
+                // (the same optimum, its duals still feasible), solved anew.
+                tour_model fresh = build_tour_level(np, core);
+                std::vector<bounded_expr> kept;
+                std::vector<graph::edge_cut_shore> kept_shores;
+                for (std::size_t i = 0; i < cut_rows.size(); ++i) {
+                    if (cut_dual[i] == 0.0) continue;
+                    linear_expr e;
+                    for (const linear_term& t : tm.m.expression(cut_rows[i]).terms()) e.add_term(fresh.m.var_at(t.v.index()), t.coef);
+                    kept.push_back(bounded_expr{std::move(e), tm.m.lower(cut_rows[i]), tm.m.upper(cut_rows[i])});
+                    kept_shores.push_back(std::move(shores[i]));
+                }
+                lp.reset();
+                tm = std::move(fresh);
+                lp.emplace(tm.m);
+                lp->options().lim.time = root_time;
+                cut_rows.clear();
+                for (bounded_expr& e : kept) cut_rows.push_back(lp->add_constraint(std::move(e)));
+                shores = std::move(kept_shores);
+                cut_dual.assign(cut_rows.size(), 1.0);
+                purge_at = std::max<long>(co.root_purge_rows, 2 * static_cast<long>(cut_rows.size()));
+                ++rep.purges;
+                continue;
+            }
             stall = root - last <= 1e-4 * std::max(1.0, std::abs(root)) ? stall + 1 : 0;
             last = root;
             if (stall >= 3 || cut_rounds >= co.root_rounds) break;
             ++cut_rounds;
             graph::connectivity_separator tour(k, tm.local_edges, tour_col, columns_of(tm.y), 2);
             graph::rooted_subtour_cuts rooted = tour_level_cuts(np, core, tm);
+            rooted.set_root_limits(co.row_pair_flows, co.row_pair_cuts, 48);
+            rooted.set_next_source_row(source_row);
             std::vector<graph::edge_cut_shore> found;
             tour.record_shores(&found);
             rooted.record_shores(&found);
             mip::cut_sink sink;
-            const mip::separation_point p{lp.values(), false, 0};
+            const mip::separation_point p{lp->values(), false, 0};
             tour.separate(p, sink);
             rooted.separate(p, sink);
+            source_row = rooted.next_source_row();
             if (sink.size() != found.size())
                 throw invalid_argument("scan.tour_core", "a tour cut without its shore (internal error)");
             if (sink.empty()) break;
             for (std::size_t i = 0; i < sink.size(); ++i) {
-                cut_rows.push_back(lp.add_constraint(to_constraint(tm.m, sink.cuts()[i])));
+                cut_rows.push_back(lp->add_constraint(to_constraint(tm.m, sink.cuts()[i])));
                 shores.push_back(std::move(found[i]));
             }
         }
@@ -244,7 +280,7 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
         if (o.log.enabled(log_level::info))
             o.log(log_level::info, "tour core: branch-and-cut on " + std::to_string(core.edges.size()) + " steps with " +
                                        std::to_string(kept) + " of the root's " + std::to_string(cut_rows.size()) + " cuts");
-        out = solve_tour_model(np, core, bc, start_cycle, o);
+        out = solve_tour_model(np, core, bc, start_cycle, o, co.search_root_cut_rounds);
         // The core's root bound holds for plans inside the core, least_outside for the others.
         out.root_bound = std::min(out.root_bound > 0.0 ? out.root_bound : root, least_outside);
         const double z = out.objective;

@@ -215,12 +215,15 @@ inline void set_tour_order(level_result& r, const solution& sol, const network_p
 /// and covering-tour cuts (the paper formulation: the subtour cuts only at
 /// integral points); `start_cycle` (tour nodes in order, the depot as
 /// np.nodes) is a MIP start when non-empty. The order reported begins at the
-/// depot, or else at the first chosen tour node.
+/// depot, or else at the first chosen tour node. `root_cut_rounds` >= 0
+/// replaces the search's root separation rounds (a caller whose model holds
+/// an earlier root's cuts needs few).
 inline level_result solve_tour_model(const network_problem& np, const tour_problem& tp, tour_model& tm,
-                                     const std::vector<int>& start_cycle, const level_options& o) {
+                                     const std::vector<int>& start_cycle, const level_options& o, int root_cut_rounds = -1) {
     const std::vector<int> tour_col = columns_of(tm.tour_var);
     const int k = static_cast<int>(tour_col.size());
     solve_options so = solve_options_for(o);
+    if (root_cut_rounds >= 0) so.mip.root_cut_rounds = root_cut_rounds;
     network_separators seps(np, tm.network);
     seps.attach(so);
     graph::connectivity_separator tour(k, tm.local_edges, tour_col, columns_of(tm.y), 2);
