@@ -22,7 +22,7 @@ namespace scanplan::scan::detail {
 struct tour_core_options {
     int neighbours = 10;     ///< each tour node's cheapest free edges start in the core
     int price_batch = 500;   ///< most edges priced in per pricing round
-    int root_rounds = 60;    ///< cut rounds of the root LP, at most
+    int root_rounds = 300;   ///< cut rounds of the root LP, at most (the time share and the stall rule end it first)
     double root_time_share = 0.5; ///< of the time left, for the root's rounds
     int min_growth = 2000;   ///< steps a pass adds when the final check asks for more: max(this, core size)
     int row_pair_flows = 3000; ///< root rounds: max-flows per round for the lifted covering-tour cuts ...
