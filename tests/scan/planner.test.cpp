@@ -939,7 +939,8 @@ TEST_CASE("tour-level cuts never cut off a covering route, by brute force") {
                 every_pair_tour_problem(g, closed, count + 1 - static_cast<int>(g.fixed.size()), closed ? 2.0 : 1.0);
             const scan::detail::tour_model tm = scan::detail::build_tour_level(np, tp);
             graph::rooted_subtour_cuts sep = scan::detail::tour_level_cuts(np, tp, tm);
-            sep.set_root_limits(100000, 100000, 100000);
+            sep.set_row_pair_limits(100000, 100000);
+            sep.set_rooted_flows(100000);
             const auto num_vars = static_cast<std::size_t>(tm.m.num_vars());
             auto lhs_of = [](const mip::cut& c, const std::vector<double>& x) {
                 double lhs = 0;

@@ -43,12 +43,11 @@ public:
         std::stable_sort(by_size_.begin(), by_size_.end(), [&](int a, int b) { return rows_[a].size() < rows_[b].size(); });
     }
 
-    /// Separation effort per call at the root (the tree uses a tenth of the flows):
-    /// flows and cuts for the row pairs (the source rows rotate over all rows),
-    /// flows for the rooted cuts.
-    void set_root_limits(int row_flows, int row_cuts, int rooted_flows) {
-        row_flows_ = row_flows, row_cuts_ = row_cuts, rooted_flows_ = rooted_flows;
-    }
+    /// Separation effort per call at the root (the tree uses a tenth of the flows
+    /// for the row pairs, a sixth for the rooted cuts): flows and cuts for the
+    /// row pairs (the source rows rotate over all rows), flows for the rooted cuts.
+    void set_row_pair_limits(int row_flows, int row_cuts) { row_flows_ = row_flows, row_cuts_ = row_cuts; }
+    void set_rooted_flows(int rooted_flows) { rooted_flows_ = rooted_flows; }
 
     /// The row-pair separation's sources rotate over the rows from call to
     /// call; a caller that rebuilds the separator carries the rotation over.

@@ -69,6 +69,22 @@ inline std::vector<char> initial_tour_core(const network_problem& np, const tour
     return in;
 }
 
+/// The cuts of `from` to carry into `into` (a model of the same columns): every
+/// row of `cut_rows` except those whose dual in `cut_dual` is 0 (rows added
+/// after the last priced LP have no entry there and are kept).
+inline std::vector<int> carry_cuts(const model& from, const std::vector<constraint>& cut_rows,
+                                   const std::vector<double>& cut_dual, model& into, std::vector<bounded_expr>& exprs) {
+    std::vector<int> carried;
+    for (std::size_t i = 0; i < cut_rows.size(); ++i) {
+        if (i < cut_dual.size() && cut_dual[i] == 0.0) continue;
+        linear_expr e;
+        for (const linear_term& t : from.expression(cut_rows[i]).terms()) e.add_term(into.var_at(t.v.index()), t.coef);
+        exprs.push_back(bounded_expr{std::move(e), from.lower(cut_rows[i]), from.upper(cut_rows[i])});
+        carried.push_back(static_cast<int>(i));
+    }
+    return carried;
+}
+
 /// The tour level as solve_tour_level solves it (default formulation), on a
 /// core of the edges. Each pass: the model over the core's edges and its
 /// root on the live LP, where each round prices in the edges outside the core
@@ -187,13 +203,7 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
                 tour_model fresh = build_tour_level(np, core);
                 std::vector<bounded_expr> kept;
                 std::vector<graph::edge_cut_shore> kept_shores;
-                for (std::size_t i = 0; i < cut_rows.size(); ++i) {
-                    if (cut_dual[i] == 0.0) continue;
-                    linear_expr e;
-                    for (const linear_term& t : tm.m.expression(cut_rows[i]).terms()) e.add_term(fresh.m.var_at(t.v.index()), t.coef);
-                    kept.push_back(bounded_expr{std::move(e), tm.m.lower(cut_rows[i]), tm.m.upper(cut_rows[i])});
-                    kept_shores.push_back(std::move(shores[i]));
-                }
+                for (int i : carry_cuts(tm.m, cut_rows, cut_dual, fresh.m, kept)) kept_shores.push_back(std::move(shores[i]));
                 lp.reset();
                 tm = std::move(fresh);
                 lp.emplace(tm.m);
@@ -212,7 +222,7 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
             ++cut_rounds;
             graph::connectivity_separator tour(k, tm.local_edges, tour_col, columns_of(tm.y), 2);
             graph::rooted_subtour_cuts rooted = tour_level_cuts(np, core, tm);
-            rooted.set_root_limits(co.row_pair_flows, co.row_pair_cuts, 48);
+            rooted.set_row_pair_limits(co.row_pair_flows, co.row_pair_cuts);
             rooted.set_next_source_row(source_row);
             std::vector<graph::edge_cut_shore> found;
             tour.record_shores(&found);
@@ -269,14 +279,10 @@ inline level_result solve_tour_level_on_core(const network_problem& np, const to
         tour_model bc = build_tour_level(np, core);
         if (bc.m.num_vars() != tm.m.num_vars())
             throw invalid_argument("scan.tour_core", "the core model's columns differ from the root's (internal error)");
-        long kept = 0;
-        for (std::size_t i = 0; i < cut_rows.size(); ++i) {
-            if (i < cut_dual.size() && cut_dual[i] == 0.0) continue;
-            linear_expr e;
-            for (const linear_term& t : tm.m.expression(cut_rows[i]).terms()) e.add_term(bc.m.var_at(t.v.index()), t.coef);
-            bc.m.add_constraint(bounded_expr{std::move(e), tm.m.lower(cut_rows[i]), tm.m.upper(cut_rows[i])});
-            ++kept;
-        }
+        std::vector<bounded_expr> carried;
+        carry_cuts(tm.m, cut_rows, cut_dual, bc.m, carried);
+        const long kept = static_cast<long>(carried.size());
+        for (bounded_expr& e : carried) bc.m.add_constraint(std::move(e));
         if (o.log.enabled(log_level::info))
             o.log(log_level::info, "tour core: branch-and-cut on " + std::to_string(core.edges.size()) + " steps with " +
                                        std::to_string(kept) + " of the root's " + std::to_string(cut_rows.size()) + " cuts");
